@@ -1,0 +1,7 @@
+dustagg_module(core)
+dustagg_module(state SOURCES state/sphere_store.cpp state/monomer_radii.cpp DEPS dustagg_core)
+dustagg_module(physics SOURCES physics/contact_params.cpp DEPS dustagg_core)
+dustagg_module(neighbour SOURCES neighbour/verlet_list.cpp DEPS dustagg_state)
+dustagg_module(interaction DEPS dustagg_state dustagg_physics dustagg_neighbour)
+dustagg_module(diagnostics DEPS dustagg_interaction)
+dustagg_module(integrator SOURCES integrator/engine.cpp DEPS dustagg_interaction dustagg_diagnostics)

@@ -1,0 +1,31 @@
+#pragma once
+// Errors a user can act on. A ConfigError names the configuration key, the
+// offending value and what is allowed, so a bad input never becomes a silent
+// wrong number.
+#include <stdexcept>
+#include <string>
+
+namespace dustagg {
+
+class ConfigError : public std::runtime_error {
+ public:
+  ConfigError(std::string key, std::string value, std::string allowed)
+      : std::runtime_error("invalid value for '" + key + "': " + value + " (" + allowed + ")"),
+        key_(std::move(key)) {}
+  // A problem that is not about one value (e.g. an unknown key).
+  explicit ConfigError(const std::string& key, const std::string& message)
+      : std::runtime_error("'" + key + "': " + message), key_(key) {}
+  const std::string& key() const { return key_; }
+
+ private:
+  std::string key_;
+};
+
+// Something went wrong while running (a physical situation the code cannot
+// handle, e.g. growth that keeps failing to connect).
+class RuntimeFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+}  // namespace dustagg

@@ -1,0 +1,100 @@
+#include "integrator/engine.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace dustagg {
+
+void validate(const EngineSettings& e) {
+  validate(e.contact);
+  if (!std::isfinite(e.dt) || e.dt <= 0.0) throw ConfigError("engine.dt", std::to_string(e.dt), "must be > 0 [s]");
+  if (!e.exact_pairs) {
+    if (!(e.gap_cutoff > 0.0)) throw ConfigError("engine.cutoff_gap", std::to_string(e.gap_cutoff), "must be > 0");
+    if (!(e.skin > 0.0) || !std::isfinite(e.skin)) throw ConfigError("engine.skin", std::to_string(e.skin), "must be > 0");
+  }
+}
+
+namespace {
+std::variant<AllPairs, VerletList> make_source(const EngineSettings& e) {
+  if (e.exact_pairs) return AllPairs{};
+  return VerletList(e.gap_cutoff, e.skin);
+}
+}  // namespace
+
+Engine::Engine(SphereStore& spheres, EngineSettings settings)
+    : s_(spheres), cfg_(settings), source_(make_source(settings)) {
+  validate(cfg_);
+  reset_after_edit();
+}
+
+void Engine::reset_after_edit() {
+  s_.pos_prev = s_.pos;
+  std::visit([](auto& src) { src.invalidate(); }, source_);
+  forces();
+}
+
+void Engine::forces() {
+  std::visit(
+      [&](auto& src) {
+        src.update(s_);
+        contacts_ = compute_pair_forces(s_, cfg_.contact, effective_cutoff(), src).contacts;
+      },
+      source_);
+}
+
+std::uint64_t Engine::list_builds() const {
+  if (const auto* v = std::get_if<VerletList>(&source_)) return v->builds();
+  return 0;
+}
+
+Diagnostics Engine::diagnostics() const {
+  return std::visit([&](const auto& src) { return measure(s_, cfg_.contact, effective_cutoff(), src); }, source_);
+}
+
+std::uint64_t Engine::run(std::uint64_t n, std::uint64_t every, const StopCheck& stop) {
+  return std::visit([&](auto& src) { return run_with(src, n, every, stop); }, source_);
+}
+
+template <class Source>
+std::uint64_t Engine::run_with(Source& src, std::uint64_t n, std::uint64_t every, const StopCheck& stop) {
+  const double dt = cfg_.dt;
+  const double cutoff = effective_cutoff();
+  const std::size_t ns = s_.size();
+  Vec3* __restrict x = s_.pos.data();
+  Vec3* __restrict xp = s_.pos_prev.data();
+  Vec3* __restrict v = s_.vel.data();
+  Vec3* __restrict w = s_.omega.data();
+  const Vec3* f = s_.force.data();
+  const Vec3* t = s_.torque.data();
+  std::vector<double> half_inv_m(ns), half_inv_i(ns);
+  for (std::size_t i = 0; i < ns; ++i) {
+    half_inv_m[i] = 0.5 * dt / s_.mass[i];
+    half_inv_i[i] = 0.5 * dt / s_.inertia[i];
+  }
+  auto kick = [&] {
+    for (std::size_t i = 0; i < ns; ++i) {
+      v[i] += f[i] * half_inv_m[i];
+      w[i] += t[i] * half_inv_i[i];
+    }
+  };
+  std::uint64_t done = 0;
+  while (done < n) {
+    kick();
+    for (std::size_t i = 0; i < ns; ++i) {
+      xp[i] = x[i];
+      x[i] += v[i] * dt;
+    }
+    src.update(s_);
+    contacts_ = compute_pair_forces(s_, cfg_.contact, cutoff, src).contacts;
+    kick();
+    ++done;
+    ++steps_;
+    time_ = static_cast<double>(steps_) * dt;
+    if (every && done % every == 0 && stop && stop(*this)) break;
+  }
+  return done;
+}
+
+}  // namespace dustagg

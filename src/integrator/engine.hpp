@@ -1,0 +1,68 @@
+#pragma once
+// The time-stepping engine for free spheres: velocity Verlet, kick-drift-kick,
+// for v and w (SPEC section 3):
+//   v += F/m dt/2, w += tau/I dt/2;  x += v dt;  forces(x);  v += F/m dt/2, w += tau/I dt/2.
+// The pair source (exact all-pairs or cutoff Verlet list) is chosen once, at
+// construction; the stepping loop is instantiated for that choice so the hot
+// loop carries no runtime switch.
+// Validity: dt must be a small fraction of the contact period sqrt(m/k) (the
+// reference rule gives 1/600 of it with c = 0.01).
+#include <cstdint>
+#include <functional>
+#include <variant>
+
+#include "diagnostics/energy.hpp"
+#include "interaction/pair_forces.hpp"
+#include "neighbour/all_pairs.hpp"
+#include "neighbour/verlet_list.hpp"
+#include "physics/contact_params.hpp"
+#include "state/sphere_store.hpp"
+
+namespace dustagg {
+
+struct EngineSettings {
+  ContactParams contact;
+  bool exact_pairs = false;  // true: all pairs, no cutoff (validation reference)
+  double gap_cutoff = 0.0;   // surface gap beyond which vdW is neglected [cm] (cutoff path)
+  double skin = 0.0;         // Verlet skin [cm] (cutoff path)
+  double dt = 0.0;           // [s]
+};
+
+void validate(const EngineSettings& e);
+
+class Engine {
+ public:
+  Engine(SphereStore& spheres, EngineSettings settings);
+
+  // Advances n steps. If `every` > 0, calls stop(engine) after each `every`
+  // steps and returns early when it says true. Returns the steps taken.
+  using StopCheck = std::function<bool(const Engine&)>;
+  std::uint64_t run(std::uint64_t n, std::uint64_t every = 0, const StopCheck& stop = {});
+
+  // Call after changing positions, velocities or the sphere set from outside.
+  void reset_after_edit();
+
+  Diagnostics diagnostics() const;
+  const SphereStore& spheres() const { return s_; }
+  SphereStore& spheres() { return s_; }
+  const EngineSettings& settings() const { return cfg_; }
+  double time() const { return time_; }
+  std::uint64_t steps() const { return steps_; }
+  std::uint32_t contacts() const { return contacts_; }
+  double effective_cutoff() const { return cfg_.exact_pairs ? no_cutoff : cfg_.gap_cutoff; }
+  std::uint64_t list_builds() const;
+
+ private:
+  template <class Source>
+  std::uint64_t run_with(Source& src, std::uint64_t n, std::uint64_t every, const StopCheck& stop);
+  void forces();
+
+  SphereStore& s_;
+  EngineSettings cfg_;
+  std::variant<AllPairs, VerletList> source_;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint32_t contacts_ = 0;
+};
+
+}  // namespace dustagg

@@ -1,0 +1,48 @@
+#pragma once
+// Verlet half list (pairs i < j, each i's partners sorted by j) built in O(N)
+// with a spatial hash of cubic cells. A pair is listed when its surface gap is
+// below gap_cutoff + skin; the list stays valid until some sphere has moved more
+// than skin/2 since the build. The force loop applies the exact cutoff
+// (gap < gap_cutoff) itself, so forces never depend on when the list was built.
+#include <cstdint>
+#include <vector>
+
+#include "state/sphere_store.hpp"
+
+namespace dustagg {
+
+class VerletList {
+ public:
+  VerletList(double gap_cutoff, double skin) : gap_cutoff_(gap_cutoff), skin_(skin) {}
+
+  // Rebuilds if needed; returns true if it rebuilt.
+  bool update(const SphereStore& s);
+  void invalidate() { valid_ = false; }
+  void build(const SphereStore& s);
+
+  template <class F>
+  void for_each_pair(const SphereStore&, F&& f) const {
+    const auto n = static_cast<std::uint32_t>(start_.size()) - 1;
+    for (std::uint32_t i = 0; i < n; ++i)
+      for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) f(i, partner_[k]);
+  }
+
+  std::size_t pair_count() const { return partner_.size(); }
+  std::uint64_t builds() const { return builds_; }
+  double gap_cutoff() const { return gap_cutoff_; }
+  double skin() const { return skin_; }
+  static constexpr bool exact = false;
+
+ private:
+  double gap_cutoff_;
+  double skin_;
+  bool valid_ = false;
+  std::uint64_t builds_ = 0;
+  std::vector<std::uint32_t> start_{0};
+  std::vector<std::uint32_t> partner_;
+  std::vector<Vec3> pos_at_build_;
+  // scratch for the spatial hash
+  std::vector<std::uint32_t> bucket_start_, bucket_items_, sphere_bucket_;
+};
+
+}  // namespace dustagg

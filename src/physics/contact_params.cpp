@@ -1,0 +1,31 @@
+#include "physics/contact_params.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace dustagg {
+namespace {
+std::string num(double v) { return std::to_string(v); }
+
+void require_positive(const char* key, double v) {
+  if (!std::isfinite(v) || v <= 0.0) throw ConfigError(std::string("contact.") + key, num(v), "must be a finite number > 0");
+}
+void require_non_negative(const char* key, double v) {
+  if (!std::isfinite(v) || v < 0.0) throw ConfigError(std::string("contact.") + key, num(v), "must be a finite number >= 0");
+}
+}  // namespace
+
+void validate(const ContactParams& p) {
+  require_non_negative("hamaker", p.hamaker);
+  require_positive("h_min", p.h_min);
+  require_positive("k_in", p.k_in);
+  if (!std::isfinite(p.k_out_over_k_in) || p.k_out_over_k_in <= 0.0 || p.k_out_over_k_in > 1.0)
+    throw ConfigError("contact.k_out_over_k_in", num(p.k_out_over_k_in),
+                      "must be in (0, 1]: k_out may not exceed k_in (restitution <= 1)");
+  require_non_negative("mu_s", p.mu_s);
+  require_non_negative("mu_r", p.mu_r);
+}
+
+}  // namespace dustagg

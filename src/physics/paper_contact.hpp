@@ -1,0 +1,84 @@
+#pragma once
+// The paper contact model (SPEC section 2) as one pure kernel:
+// (parameters, geometry, relative kinematics, history in) -> (force, torques).
+//
+// For a pair i, j with centre distance d, overlap delta = ri + rj - d and unit
+// normal n from i to j, while delta > 0:
+//   elastic   F_el = k delta / 2, k = k_in if d < d_prev (approaching), else k_out;
+//             pushes i along -n.
+//   cohesion  F_vdw(h_min) along +n on i (see van_der_waals.hpp).
+//   sliding   kinetic Coulomb friction mu_s F_el along +v_t/|v_t| on i, where
+//             v_t = (vj - vi)_perp - wi x r_ai + wj x r_aj is the velocity of j's
+//             contact point relative to i's, with each sphere's own lever arm
+//             r_ai = n d ri/(ri+rj), r_aj = -n d rj/(ri+rj). (The reference code
+//             uses r_ai for both spheres, which is wrong for unequal radii.)
+//   rolling   torque-only F_r = -mu_r F_el unit((wi - wj) x r_ai):
+//             tau_i = r_ai x (F_s + F_r), tau_j = r_aj x (-F_s + F_r).
+// The history is the previous centre distance d_prev, passed in by the caller
+// (dustagg derives it from the previous step's positions, so no per-pair store
+// is needed and the neighbour list can be rebuilt at any time).
+// Validity: needs dt << contact period so that d_prev tracks the loading branch.
+#include "core/vec3.hpp"
+#include "physics/contact_params.hpp"
+#include "physics/van_der_waals.hpp"
+
+namespace dustagg {
+
+struct ContactInput {
+  Vec3 n;            // unit normal from i to j
+  double d;          // centre distance [cm]
+  double d_prev;     // centre distance at the previous step [cm]
+  double ri, rj;     // radii [cm]
+  Vec3 vi, vj;       // velocities [cm/s]
+  Vec3 wi, wj;       // angular velocities [rad/s]
+};
+
+struct ContactOutput {
+  Vec3 force_i;      // force on i [dyn]; the force on j is -force_i
+  Vec3 torque_i;     // [dyn cm]
+  Vec3 torque_j;     // [dyn cm]
+  double f_elastic;  // F_el [dyn]
+  double k;          // spring constant used [g/s^2]
+};
+
+// Spring constant of the hysteretic spring for this step.
+inline double hysteretic_k(const ContactParams& p, double d, double d_prev) {
+  return d < d_prev ? p.k_in : p.k_out();
+}
+
+// Full contact interaction for an overlapping pair (delta > 0), cohesion included.
+inline ContactOutput paper_contact(const ContactParams& p, const ContactInput& in) {
+  ContactOutput out{};
+  const double s = in.ri + in.rj;
+  const double delta = s - in.d;
+  out.k = hysteretic_k(p, in.d, in.d_prev);
+  out.f_elastic = 0.5 * out.k * delta;
+  const double f_vdw = p.cohesion ? vdw::force(p.h_min, in.ri, in.rj, p.hamaker) : 0.0;
+  out.force_i = (f_vdw - out.f_elastic) * in.n;
+
+  const Vec3 r_ai = in.n * (in.d * in.ri / s);
+  const Vec3 r_aj = in.n * (-in.d * in.rj / s);
+
+  Vec3 f_s{};
+  if (p.sliding && p.mu_s > 0.0) {
+    const Vec3 dv = in.vj - in.vi;
+    const Vec3 v_t = dv - dot(dv, in.n) * in.n - cross(in.wi, r_ai) + cross(in.wj, r_aj);
+    const double vt2 = norm2(v_t);
+    if (vt2 > 1e-30) f_s = v_t * (p.mu_s * out.f_elastic / std::sqrt(vt2));
+  }
+  Vec3 f_r{};
+  if (p.rolling && p.mu_r > 0.0) {
+    const Vec3 u = cross(in.wi - in.wj, r_ai);
+    const double u2 = norm2(u);
+    if (u2 > 1e-300) f_r = u * (-p.mu_r * out.f_elastic / std::sqrt(u2));
+  }
+  out.force_i += f_s;
+  out.torque_i = cross(r_ai, f_s + f_r);
+  out.torque_j = cross(r_aj, f_r - f_s);
+  return out;
+}
+
+// Elastic energy consistent with F = k delta / 2: k delta^2 / 4 [erg].
+inline double elastic_energy(double k, double delta) { return 0.25 * k * delta * delta; }
+
+}  // namespace dustagg

@@ -1,0 +1,145 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "physics/paper_contact.hpp"
+
+using namespace dustagg;
+
+namespace {
+constexpr double r0 = 1e-5;
+
+ContactParams params() {
+  ContactParams p;
+  p.k_in = 1000.0;
+  p.k_out_over_k_in = 0.4;
+  return p;
+}
+
+// i at the origin, j on +x, overlapping by delta.
+ContactInput head_on(double ri, double rj, double delta, double d_prev) {
+  ContactInput in{};
+  in.n = {1, 0, 0};
+  in.d = ri + rj - delta;
+  in.d_prev = d_prev;
+  in.ri = ri;
+  in.rj = rj;
+  return in;
+}
+}  // namespace
+
+TEST(PaperContact, HystereticSpringUsesKinOnApproachAndKoutOtherwise) {
+  ContactParams p = params();
+  p.cohesion = false;
+  const double delta = 1e-9;
+  auto in = head_on(r0, r0, delta, 2 * r0);  // d < d_prev: approaching
+  auto out = paper_contact(p, in);
+  EXPECT_DOUBLE_EQ(out.k, p.k_in);
+  // delta is recomputed from d = ri + rj - delta, so it carries roundoff ~1e-16 (ri+rj)/delta
+  EXPECT_NEAR(out.force_i.x, -0.5 * p.k_in * delta, 1e-10 * p.k_in * delta);  // pushes i away from j
+  in.d_prev = in.d;  // staying
+  out = paper_contact(p, in);
+  EXPECT_DOUBLE_EQ(out.k, p.k_out());
+  in.d_prev = in.d - 1e-12;  // separating
+  out = paper_contact(p, in);
+  EXPECT_NEAR(out.force_i.x, -0.5 * p.k_out() * delta, 1e-10 * p.k_in * delta);
+  EXPECT_DOUBLE_EQ(elastic_energy(p.k_in, delta), 0.25 * p.k_in * delta * delta);
+}
+
+TEST(PaperContact, CohesionActsAtHminInsideContact) {
+  ContactParams p = params();
+  p.sliding = p.rolling = false;
+  auto in = head_on(r0, 0.5 * r0, 1e-10, 2 * r0);
+  const auto out = paper_contact(p, in);
+  const double f_vdw = vdw::force(p.h_min, r0, 0.5 * r0, p.hamaker);
+  EXPECT_NEAR(out.force_i.x, f_vdw - 0.5 * p.k_in * 1e-10, 1e-9 * f_vdw);
+  EXPECT_EQ(out.force_i.y, 0.0);
+}
+
+// Sliding friction: magnitude mu_s F_el along the relative tangential velocity
+// of j's contact point, each sphere with its own lever arm.
+TEST(PaperContact, SlidingFrictionMagnitudeDirectionAndLeverArms) {
+  ContactParams p = params();
+  p.cohesion = false;
+  p.rolling = false;
+  const double ri = r0, rj = 0.5 * r0, delta = 1e-9;
+  auto in = head_on(ri, rj, delta, 2 * r0);
+  in.vj = {0.3, 2.0, 0.0};  // normal part 0.3 must be ignored
+  const auto out = paper_contact(p, in);
+  const double f_el = 0.5 * p.k_in * delta;
+  EXPECT_NEAR(out.force_i.y, p.mu_s * f_el, 1e-10 * f_el);
+  EXPECT_NEAR(out.force_i.x, -f_el, 1e-10 * f_el);
+  // torque on i: r_ai x F_s, with r_ai = n d ri/(ri+rj); on j: r_aj x (-F_s), r_aj = -n d rj/(ri+rj)
+  const double d = ri + rj - delta;
+  EXPECT_NEAR(out.torque_i.z, d * ri / (ri + rj) * p.mu_s * f_el, 1e-12 * f_el * r0);
+  EXPECT_NEAR(out.torque_j.z, d * rj / (ri + rj) * p.mu_s * f_el, 1e-12 * f_el * r0);
+}
+
+// A spinning sphere i drives j's contact point: v_t = -wi x r_ai.
+TEST(PaperContact, SlidingFromSpinUsesContactPointVelocity) {
+  ContactParams p = params();
+  p.cohesion = false;
+  p.rolling = false;
+  const double ri = r0, rj = 2 * r0, delta = 1e-9;
+  auto in = head_on(ri, rj, delta, 10 * r0);
+  in.wi = {0, 0, 1e3};  // i's contact point moves along +y; j's relative to it along -y
+  const auto out = paper_contact(p, in);
+  EXPECT_LT(out.force_i.y, 0.0);
+  EXPECT_NEAR(std::abs(out.force_i.y), p.mu_s * 0.5 * p.k_in * delta, 1e-10 * p.k_in * delta);
+  // Spin of i about z is opposed: torque on i along -z.
+  EXPECT_LT(out.torque_i.z, 0.0);
+}
+
+// Sliding friction conserves angular momentum about any point (equal and
+// opposite forces at one contact point) -- exactly what the reference code's
+// single lever arm broke for unequal radii.
+TEST(PaperContact, SlidingFrictionConservesAngularMomentum) {
+  ContactParams p = params();
+  p.cohesion = false;
+  p.rolling = false;
+  const double ri = r0, rj = 0.37 * r0, delta = 2e-9;
+  const Vec3 xi{0.1 * r0, -0.2 * r0, 0.3 * r0};
+  const Vec3 nn = Vec3{0.3, -0.5, 0.81} / norm(Vec3{0.3, -0.5, 0.81});
+  ContactInput in{};
+  in.n = nn;
+  in.d = ri + rj - delta;
+  in.d_prev = 1.0;
+  in.ri = ri;
+  in.rj = rj;
+  in.vi = {0.1, 0.4, -0.2};
+  in.vj = {-1.0, 0.3, 0.5};
+  in.wi = {1e4, -3e4, 2e4};
+  in.wj = {-5e3, 1e3, 7e4};
+  const Vec3 xj = xi + nn * in.d;
+  const auto out = paper_contact(p, in);
+  const Vec3 total = cross(xi, out.force_i) + cross(xj, -out.force_i) + out.torque_i + out.torque_j;
+  const double scale = norm(out.force_i) * norm(xj);
+  EXPECT_LT(norm(total), 1e-12 * scale);
+}
+
+// Rolling friction: torque of magnitude mu_r F_el |r_ai| on i opposing (wi - wj).
+TEST(PaperContact, RollingFrictionMagnitudeAndDirection) {
+  ContactParams p = params();
+  p.cohesion = false;
+  p.sliding = false;
+  p.mu_r = 1e-2;
+  const double ri = r0, rj = 0.5 * r0, delta = 1e-9;
+  auto in = head_on(ri, rj, delta, 2 * r0);
+  in.wi = {0, 0, 200.0};
+  in.wj = {0, 0, -100.0};
+  const auto out = paper_contact(p, in);
+  const double f_el = 0.5 * p.k_in * delta;
+  const double d = ri + rj - delta;
+  EXPECT_NEAR(out.torque_i.z, -p.mu_r * f_el * d * ri / (ri + rj), 1e-12 * f_el * r0);
+  EXPECT_NEAR(out.torque_j.z, +p.mu_r * f_el * d * rj / (ri + rj), 1e-12 * f_el * r0);
+  EXPECT_EQ(out.torque_i.x, 0.0);
+  EXPECT_EQ(out.torque_i.y, 0.0);
+  // torque-only: no force
+  EXPECT_NEAR(out.force_i.y, 0.0, 1e-30);
+  EXPECT_NEAR(out.force_i.z, 0.0, 1e-30);
+  // twisting (relative spin about n) is not resisted
+  in.wi = {300.0, 0, 0};
+  in.wj = {};
+  const auto twist = paper_contact(p, in);
+  EXPECT_EQ(norm(twist.torque_i), 0.0);
+}
