@@ -25,13 +25,14 @@ find_package(fmt REQUIRED)
 
 configure_file(src/core/version.hpp.in ${CMAKE_BINARY_DIR}/generated/core/version.hpp @ONLY)
 
-# One library per module; dependencies point one way:
-# core <- state <- physics / neighbour <- interaction <- integrator <- experiments,
-# metrics, growth <- io <- cli.
+# One library per module, made of every .cpp in src/<module>/; dependencies
+# point one way: core <- state <- physics / neighbour <- interaction <-
+# diagnostics <- integrator <- experiments, metrics, growth <- io <- cli.
 function(dustagg_module name)
-  cmake_parse_arguments(M "" "" "SOURCES;DEPS" ${ARGN})
-  if(M_SOURCES)
-    add_library(dustagg_${name} STATIC ${M_SOURCES})
+  cmake_parse_arguments(M "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/${name}/*.cpp)
+  if(sources)
+    add_library(dustagg_${name} STATIC ${sources})
     target_include_directories(dustagg_${name} PUBLIC ${PROJECT_SOURCE_DIR}/src ${CMAKE_BINARY_DIR}/generated)
     target_link_libraries(dustagg_${name} PUBLIC ${M_DEPS})
   else()

@@ -1,13 +1,16 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-function(dustagg_test name)
-  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
-  add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE DUSTAGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+# One test program per folder: tests/<module>/*.cpp -> test_<module>.
+function(dustagg_test module)
+  cmake_parse_arguments(T "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/*.cpp)
+  add_executable(test_${module} ${sources})
+  target_link_libraries(test_${module} PRIVATE ${T_DEPS} GTest::gtest_main)
+  target_compile_definitions(test_${module} PRIVATE DUSTAGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                    DUSTAGG_BINARY="$<TARGET_FILE:dustagg>")
+  gtest_discover_tests(test_${module} DISCOVERY_TIMEOUT 60)
 endfunction()
 
-dustagg_test(test_core SOURCES core/test_rng.cpp DEPS dustagg_core)
-dustagg_test(test_physics SOURCES physics/test_van_der_waals.cpp physics/test_paper_contact.cpp physics/test_stiffness.cpp DEPS dustagg_physics dustagg_state)
+dustagg_test(core DEPS dustagg_core)
+dustagg_test(physics DEPS dustagg_physics dustagg_state)

@@ -1,0 +1,30 @@
+// dustagg: grow cosmic dust aggregates by sequential collisions (soft-sphere
+// DEM) and measure their structure.
+#include <cstdio>
+#include <exception>
+
+#include <CLI/CLI.hpp>
+
+#include "cli/commands.hpp"
+#include "core/error.hpp"
+#include "core/version.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"dustagg: soft-sphere DEM growth and structure of cosmic dust aggregates"};
+  app.set_version_flag("--version", std::string("dustagg ") + dustagg::version);
+  app.require_subcommand(1);
+  dustagg::cli::add_pair_command(app);
+  dustagg::cli::add_metrics_command(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const dustagg::ConfigError& e) {
+    std::fprintf(stderr, "dustagg: configuration error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "dustagg: error: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
