@@ -14,3 +14,4 @@ endfunction()
 
 dustagg_test(core DEPS dustagg_core)
 dustagg_test(physics DEPS dustagg_physics dustagg_state)
+dustagg_test(engine DEPS dustagg_experiments dustagg_integrator)
