@@ -24,9 +24,7 @@ void validate(const PairSetup& s) {
   };
   positive("r1", s.r1);
   positive("r2", s.r2);
-  positive("density", s.density);
   positive("speed", s.speed);
-  positive("c", s.c);
   if (std::isnan(s.max_time) || s.max_time == 0.0) throw ConfigError("max_time", std::to_string(s.max_time), "must be > 0 [s], or < 0 for automatic");
   positive("rest_tolerance", s.rest_tolerance);
   positive("rest_window", s.rest_window);
@@ -34,7 +32,7 @@ void validate(const PairSetup& s) {
     throw ConfigError("impact_parameter", std::to_string(s.impact_parameter),
                       "must be in [0, r1 + r2) so that the spheres meet");
   if (!std::isfinite(s.initial_gap)) throw ConfigError("initial_gap", "nan", "must be a number [cm]");
-  validate(s.contact);
+  validate(s.engine);
 }
 
 PairResult run_pair_collision(const PairSetup& setup) {
@@ -46,19 +44,13 @@ PairResult run_pair_collision(const PairSetup& setup) {
 
   SphereStore s;
   const double x2 = -std::sqrt((sum_r + g0) * (sum_r + g0) - b * b);
-  s.add({0, 0, 0}, r1, setup.density);
-  s.add({x2, b, 0}, r2, setup.density);
+  s.add({0, 0, 0}, r1, setup.engine.density);
+  s.add({x2, b, 0}, r2, setup.engine.density);
   const double m1 = s.mass[0], m2 = s.mass[1], mt = m1 + m2;
   s.vel[0] = {-setup.speed * m2 / mt, 0, 0};
   s.vel[1] = {setup.speed * m1 / mt, 0, 0};
 
-  EngineSettings es;
-  es.contact = setup.contact;
-  if (!setup.fixed_k_in)
-    es.contact.k_in = stiffness_k_in(setup.stiffness, setup.density, std::max(r1, r2), setup.speed);
-  es.exact_pairs = true;
-  es.dt = reference_time_step(setup.c, es.contact, setup.stiffness.dmax, std::min(r1, r2), std::max(r1, r2),
-                              std::min(m1, m2));
+  const EngineSettings es = resolve(setup.engine, s, setup.speed);
   res.dt = es.dt;
   res.k_in = es.contact.k_in;
 

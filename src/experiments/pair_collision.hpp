@@ -12,22 +12,24 @@
 #include <cstdint>
 #include <string>
 
-#include "physics/contact_params.hpp"
-#include "physics/stiffness.hpp"
+#include "integrator/engine_config.hpp"
 
 namespace dustagg {
+
+// Two spheres need no neighbour list: the default pair run is exact.
+inline EngineConfig exact_engine() {
+  EngineConfig e;
+  e.exact_pairs = true;
+  return e;
+}
 
 struct PairSetup {
   double r1 = 1e-5;                 // [cm]
   double r2 = 1e-5;                 // [cm]
-  double density = 2.25;            // [g/cm^3]
   double speed = 6.1;               // relative speed [cm/s]
   double impact_parameter = 0.0;    // [cm]
   double initial_gap = -1.0;        // [cm]; < 0: the smaller radius (as growth does)
-  ContactParams contact;            // k_in is replaced by the stiffness rule unless fixed_k_in
-  bool fixed_k_in = false;
-  StiffnessRule stiffness;
-  double c = 0.01;                  // time-step factor [-]
+  EngineConfig engine = exact_engine();  // contact model, stiffness rule, time step
   double max_time = -1.0;           // [s]; < 0: 5 g0 / speed + 1e-5 s
   double rest_tolerance = 1e-4;     // [-] of the impact speed
   double rest_window = 5.0;         // contact periods

@@ -20,9 +20,9 @@ PairSetup elastic_only(double speed, double ratio) {
   s.r1 = r0;
   s.r2 = ratio * r0;
   s.speed = speed;
-  s.contact.cohesion = false;
-  s.contact.sliding = false;
-  s.contact.rolling = false;
+  s.engine.contact.cohesion = false;
+  s.engine.contact.sliding = false;
+  s.engine.contact.rolling = false;
   return s;
 }
 }  // namespace
@@ -34,7 +34,7 @@ TEST(TwoSphere, ElasticRestitutionIsSqrtKoutOverKin) {
     for (double v : {0.3, 6.1, 60.0, 500.0}) {
       PairSetup s = elastic_only(v, ratio);
       for (double k_ratio : {0.4, 0.9}) {
-        s.contact.k_out_over_k_in = k_ratio;
+        s.engine.contact.k_out_over_k_in = k_ratio;
         const PairResult r = run_pair_collision(s);
         ASSERT_EQ(r.outcome, PairOutcome::bounced) << "v " << v << " ratio " << ratio;
         EXPECT_NEAR(r.restitution / std::sqrt(k_ratio), 1.0, 0.01) << "v " << v << " ratio " << ratio;
@@ -60,11 +60,11 @@ double conservative_energy_error(double c, double ratio, double b, bool cohesion
   PairSetup s;
   s.r2 = ratio * r0;
   s.speed = 50.0;
-  s.c = c;
-  s.contact.cohesion = cohesion;
-  s.contact.k_out_over_k_in = 1.0;
-  s.contact.sliding = false;
-  s.contact.rolling = false;
+  s.engine.c = c;
+  s.engine.contact.cohesion = cohesion;
+  s.engine.contact.k_out_over_k_in = 1.0;
+  s.engine.contact.sliding = false;
+  s.engine.contact.rolling = false;
   s.impact_parameter = b;
   const PairResult r = run_pair_collision(s);
   EXPECT_EQ(r.outcome, PairOutcome::bounced);
@@ -102,8 +102,8 @@ TEST(TwoSphere, ThermalMonomersStickInsideTheHysteresisBand) {
     s.impact_parameter = b;
     const PairResult r = run_pair_collision(s);
     ASSERT_EQ(r.outcome, PairOutcome::stuck) << "b " << b;
-    const double f = vdw::force(s.contact.h_min, r0, r0, s.contact.hamaker);
-    const double lo = 2 * f / r.k_in, hi = 2 * f / (s.contact.k_out_over_k_in * r.k_in);
+    const double f = vdw::force(s.engine.contact.h_min, r0, r0, s.engine.contact.hamaker);
+    const double lo = 2 * f / r.k_in, hi = 2 * f / (s.engine.contact.k_out_over_k_in * r.k_in);
     EXPECT_GE(r.final_overlap, lo * (1 - 1e-6)) << "b " << b;
     EXPECT_LE(r.final_overlap, hi * (1 + 1e-6)) << "b " << b;
     EXPECT_LT(r.momentum_change, 4.0 * r.steps * 2.2e-16 * r.momentum_scale);
@@ -168,7 +168,7 @@ TEST(TwoSphere, BadSetupNamesTheKey) {
   s.speed = std::nan("");
   EXPECT_THROW(run_pair_collision(s), ConfigError);
   s = PairSetup{};
-  s.contact.k_out_over_k_in = 2.0;
+  s.engine.contact.k_out_over_k_in = 2.0;
   EXPECT_THROW(run_pair_collision(s), ConfigError);
   s = PairSetup{};
   s.impact_parameter = 3e-5;

@@ -1,0 +1,38 @@
+#include "integrator/engine_config.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+
+namespace dustagg {
+
+void validate(const EngineConfig& e) {
+  auto positive = [](const char* key, double v) {
+    if (!std::isfinite(v) || v <= 0.0) throw ConfigError(key, std::to_string(v), "must be a finite number > 0");
+  };
+  positive("material.density", e.density);
+  validate(e.contact);
+  if (e.fixed_k_in) positive("contact.k_in", *e.fixed_k_in);
+  positive("stiffness.kappa", e.stiffness.kappa);
+  positive("stiffness.dmax", e.stiffness.dmax);
+  positive("stiffness.v_floor", e.stiffness.v_floor);
+  positive("engine.c", e.c);
+  if (e.c > 0.2) throw ConfigError("engine.c", std::to_string(e.c), "must be <= 0.2 (a contact needs many steps)");
+  positive("engine.cutoff_gap", e.cutoff_gap);
+  positive("engine.skin", e.skin);
+}
+
+EngineSettings resolve(const EngineConfig& e, const SphereStore& spheres, double speed) {
+  EngineSettings s;
+  s.contact = e.contact;
+  const double r_max = spheres.max_radius();
+  s.contact.k_in = e.fixed_k_in ? *e.fixed_k_in : stiffness_k_in(e.stiffness, e.density, r_max, speed);
+  s.exact_pairs = e.exact_pairs;
+  s.gap_cutoff = e.cutoff_gap * r_max;
+  s.skin = e.skin * r_max;
+  s.dt = reference_time_step(e.c, s.contact, e.stiffness.dmax, spheres.min_radius(), r_max, spheres.min_mass());
+  return s;
+}
+
+}  // namespace dustagg

@@ -1,0 +1,31 @@
+#pragma once
+// The user-level engine configuration, in units relative to the system, and
+// its resolution into the absolute EngineSettings of one run (one collision):
+// k_in from the stiffness rule at that collision's speed, dt from the
+// reference rule, cutoff and skin scaled by the largest radius present.
+#include <optional>
+
+#include "integrator/engine.hpp"
+#include "physics/contact_params.hpp"
+#include "physics/stiffness.hpp"
+#include "state/sphere_store.hpp"
+
+namespace dustagg {
+
+struct EngineConfig {
+  double density = 2.25;             // monomer material density [g/cm^3] (graphite)
+  ContactParams contact;             // k_in is replaced by the stiffness rule unless fixed_k_in is set
+  std::optional<double> fixed_k_in;  // [g/s^2]
+  StiffnessRule stiffness;
+  double c = 0.01;                   // time-step factor of the reference rule [-]
+  bool exact_pairs = false;          // all pairs, no cutoff (validation reference)
+  double cutoff_gap = 8.0;           // vdW neglected beyond this surface gap [largest radius]
+  double skin = 0.5;                 // Verlet skin [largest radius]
+};
+
+void validate(const EngineConfig& e);
+
+// Settings for a run of `spheres` whose collision speed is `speed` [cm/s].
+EngineSettings resolve(const EngineConfig& e, const SphereStore& spheres, double speed);
+
+}  // namespace dustagg
