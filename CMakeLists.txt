@@ -12,7 +12,9 @@ option(DUSTAGG_BUILD_BENCH "Build the Google Benchmark programs" ON)
 
 # No FMA contraction: results are then the same bit for bit whatever -march is,
 # which keeps runs reproducible across the machines of a cluster.
-add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off)
+# -fno-math-errno and -fno-trapping-math let the force loop vectorise; neither
+# changes any IEEE result.
+add_compile_options(-Wall -Wextra -Wpedantic -ffp-contract=off -fno-math-errno -fno-trapping-math)
 if(DUSTAGG_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -60,6 +60,7 @@ class Engine {
   SphereStore& s_;
   EngineSettings cfg_;
   std::variant<AllPairs, VerletList> source_;
+  PairForces pair_forces_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint32_t contacts_ = 0;

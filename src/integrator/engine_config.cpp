@@ -23,14 +23,21 @@ void validate(const EngineConfig& e) {
   positive("engine.skin", e.skin);
 }
 
+double reference_radius(const SphereStore& spheres) {
+  double sum = 0.0;
+  for (double r : spheres.radius) sum += r * r * r;
+  return std::cbrt(sum / static_cast<double>(spheres.size()));
+}
+
 EngineSettings resolve(const EngineConfig& e, const SphereStore& spheres, double speed) {
   EngineSettings s;
   s.contact = e.contact;
   const double r_max = spheres.max_radius();
   s.contact.k_in = e.fixed_k_in ? *e.fixed_k_in : stiffness_k_in(e.stiffness, e.density, r_max, speed);
   s.exact_pairs = e.exact_pairs;
-  s.gap_cutoff = e.cutoff_gap * r_max;
-  s.skin = e.skin * r_max;
+  const double r_ref = reference_radius(spheres);
+  s.gap_cutoff = e.cutoff_gap * r_ref;
+  s.skin = e.skin * r_ref;
   s.dt = reference_time_step(e.c, s.contact, e.stiffness.dmax, spheres.min_radius(), r_max, spheres.min_mass());
   return s;
 }

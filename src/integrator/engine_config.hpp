@@ -2,7 +2,8 @@
 // The user-level engine configuration, in units relative to the system, and
 // its resolution into the absolute EngineSettings of one run (one collision):
 // k_in from the stiffness rule at that collision's speed, dt from the
-// reference rule, cutoff and skin scaled by the largest radius present.
+// reference rule, cutoff and skin scaled by r_ref = <r^3>^(1/3) of the spheres
+// present (= r0 for the paper's lognormal monomers; robust to a rare large one).
 #include <optional>
 
 #include "integrator/engine.hpp"
@@ -19,11 +20,14 @@ struct EngineConfig {
   StiffnessRule stiffness;
   double c = 0.01;                   // time-step factor of the reference rule [-]
   bool exact_pairs = false;          // all pairs, no cutoff (validation reference)
-  double cutoff_gap = 8.0;           // vdW neglected beyond this surface gap [largest radius]
-  double skin = 0.5;                 // Verlet skin [largest radius]
+  double cutoff_gap = 9.0;           // vdW neglected beyond this surface gap [r_ref] (results/cutoff_study.md)
+  double skin = 0.5;                 // Verlet skin [r_ref]
 };
 
 void validate(const EngineConfig& e);
+
+// <r^3>^(1/3) of the spheres [cm]
+double reference_radius(const SphereStore& spheres);
 
 // Settings for a run of `spheres` whose collision speed is `speed` [cm/s].
 EngineSettings resolve(const EngineConfig& e, const SphereStore& spheres, double speed);

@@ -1,11 +1,21 @@
 #pragma once
-// The force loop: sums the paper contact model over the pairs a pair source
-// (AllPairs or VerletList) offers. Pairs whose surface gap is at or beyond
-// gap_cutoff are skipped exactly here, so the result does not depend on when a
-// neighbour list was built. For the exact path pass gap_cutoff = +infinity.
+// The force loop: sums the paper contact model over the pairs that a pair
+// source (AllPairs or VerletList) offers, row by row (the partners j > i of
+// each sphere i). Pairs whose surface gap is at or beyond gap_cutoff are
+// skipped exactly here, so the result does not depend on when a neighbour
+// list was built; for the exact path pass gap_cutoff = +infinity.
+//
+// Each row runs in two passes. Pass 1 is branch-free over all partners and
+// vectorises: distances, contact flags and the non-contact van der Waals
+// force F(max(gap, h_min)) / d * dx. Pass 2 accumulates those in partner
+// order and evaluates the full contact kernel (paper_contact.hpp) for the few
+// overlapping pairs. Summation order is fixed by the row order, so results are
+// bit-identical run to run.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <vector>
 
 #include "physics/contact_params.hpp"
 #include "physics/paper_contact.hpp"
@@ -14,12 +24,83 @@
 
 namespace dustagg {
 
+inline constexpr double no_cutoff = std::numeric_limits<double>::infinity();
+
 struct PairForceResult {
   std::uint32_t contacts = 0;  // pairs with overlap > 0
 };
 
+namespace detail {
+// Pass 1 of a row: for partners k (gathered coordinates gx.., radii gr),
+// the non-contact vdW force on i, F(max(gap, h_min)) / d * (x_k - x_i), zero
+// beyond the cutoff or in contact, and touch[k] = 1 for overlapping pairs.
+// A separate function with restrict-qualified arguments, so that it vectorises.
+inline void noncontact_row(std::size_t m, const double* __restrict gx, const double* __restrict gy,
+                           const double* __restrict gz, const double* __restrict gr, double xi, double yi, double zi, double ri, double ri3, double gap_cutoff, double h_min,
+                           double a64, double* __restrict fx, double* __restrict fy, double* __restrict fz,
+                           double* __restrict touch) {
+  for (std::size_t k = 0; k < m; ++k) {
+    const double dx = gx[k] - xi, dy = gy[k] - yi, dz = gz[k] - zi;
+    const double d2 = dx * dx + dy * dy + dz * dz;
+    const double sr = ri + gr[k];
+    const double lim = sr + gap_cutoff;
+    const bool contact = d2 < sr * sr;
+    const bool active = !contact & (d2 < lim * lim);
+    const double d = std::sqrt(d2);
+    const double h = std::max(d - sr, h_min);
+    // vdw::force(h, ri, rj, A) / d, written out for the vectoriser (a64 = A 64/6)
+    const double d1 = h * (h + 2.0 * sr);
+    const double dd2 = d1 + 4.0 * ri * gr[k];
+    const double rj3 = gr[k] * gr[k] * gr[k];
+    const double c = a64 * (ri3 * rj3) * (h + sr) / (d1 * d1 * dd2 * dd2 * d);
+    const double cc = active ? c : 0.0;
+    fx[k] = cc * dx;
+    fy[k] = cc * dy;
+    fz[k] = cc * dz;
+    touch[k] = contact ? 1.0 : 0.0;
+  }
+}
+}  // namespace detail
+
+class PairForces {
+ public:
+  template <class PairSource>
+  PairForceResult compute(SphereStore& s, const ContactParams& p, double gap_cutoff, const PairSource& source);
+
+ private:
+  void pack(const SphereStore& s, std::size_t longest_row);
+  struct Packed {
+    double x, y, z, r;
+  };
+  std::vector<Packed> packed_;                    // per sphere, one 32-byte load per partner
+  std::vector<double> gx_, gy_, gz_, gr_;         // partners of the current row, gathered
+  std::vector<double> fx_, fy_, fz_;              // per partner of the current row
+  std::vector<double> touch_;                     // 1 where the pair overlaps
+};
+
+// Convenience for one-off evaluations (tests, studies).
 template <class PairSource>
 PairForceResult compute_pair_forces(SphereStore& s, const ContactParams& p, double gap_cutoff,
+                                    const PairSource& source) {
+  PairForces k;
+  return k.compute(s, p, gap_cutoff, source);
+}
+
+inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
+  const std::size_t n = s.size();
+  packed_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) packed_[i] = {s.pos[i].x, s.pos[i].y, s.pos[i].z, s.radius[i]};
+  if (fx_.size() < longest_row) {
+    for (auto* v : {&gx_, &gy_, &gz_, &gr_}) v->resize(longest_row);
+    fx_.resize(longest_row);
+    fy_.resize(longest_row);
+    fz_.resize(longest_row);
+    touch_.resize(longest_row);
+  }
+}
+
+template <class PairSource>
+PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, double gap_cutoff,
                                     const PairSource& source) {
   const std::size_t n = s.size();
   for (std::size_t i = 0; i < n; ++i) {
@@ -27,50 +108,71 @@ PairForceResult compute_pair_forces(SphereStore& s, const ContactParams& p, doub
     s.torque[i] = {};
   }
   PairForceResult res;
-  const bool cohesion = p.cohesion && p.hamaker > 0.0;
-  const double A = p.hamaker;
+  if (n < 2) return res;
+  pack(s, source.longest_row());
+  // Without cohesion only contacts matter: a zero Hamaker constant zeroes pass 1's force.
+  const double a64 = (p.cohesion ? p.hamaker : 0.0) * (64.0 / 6.0);
   const double h_min = p.h_min;
-  Vec3* __restrict force = s.force.data();
-  Vec3* __restrict torque = s.torque.data();
-  const Vec3* pos = s.pos.data();
-  const double* rad = s.radius.data();
+  const Packed* __restrict packed = packed_.data();
+  double* __restrict gx = gx_.data();
+  double* __restrict gy = gy_.data();
+  double* __restrict gz = gz_.data();
+  double* __restrict gr = gr_.data();
+  double* __restrict fx = fx_.data();
+  double* __restrict fy = fy_.data();
+  double* __restrict fz = fz_.data();
+  double* __restrict touch = touch_.data();
+  Vec3* force = s.force.data();
+  Vec3* torque = s.torque.data();
 
-  source.for_each_pair(s, [&](std::uint32_t i, std::uint32_t j) {
-    const Vec3 dx = pos[j] - pos[i];
-    const double d2 = norm2(dx);
-    const double sum_r = rad[i] + rad[j];
-    if (d2 >= sum_r * sum_r) {  // no overlap: cohesion only
-      if (!cohesion) return;
-      const double lim = sum_r + gap_cutoff;
-      if (d2 >= lim * lim) return;
-      const double d = std::sqrt(d2);
-      const double f = vdw::applied_force(d - sum_r, rad[i], rad[j], A, h_min) / d;
-      const Vec3 fv = dx * f;
-      force[i] += fv;
-      force[j] -= fv;
-      return;
+  const std::uint32_t rows = source.rows();
+  for (std::uint32_t i = 0; i < rows; ++i) {
+    const auto row = source.row(i);
+    const std::uint32_t* __restrict js = row.data();
+    const std::size_t m = row.size();
+    const Packed pi = packed[i];
+    const double xi = pi.x, yi = pi.y, zi = pi.z, ri = pi.r, ri3 = ri * ri * ri;
+    // pass 0: gather the partners into contiguous arrays (the vectoriser
+    // will not emit gathers on every target)
+    for (std::size_t k = 0; k < m; ++k) {
+      const Packed q = packed[js[k]];
+      gx[k] = q.x;
+      gy[k] = q.y;
+      gz[k] = q.z;
+      gr[k] = q.r;
     }
-    const double d = std::sqrt(d2);
-    ContactInput in;
-    in.n = dx / d;
-    in.d = d;
-    in.d_prev = norm(s.pos_prev[j] - s.pos_prev[i]);
-    in.ri = rad[i];
-    in.rj = rad[j];
-    in.vi = s.vel[i];
-    in.vj = s.vel[j];
-    in.wi = s.omega[i];
-    in.wj = s.omega[j];
-    const ContactOutput out = paper_contact(p, in);
-    force[i] += out.force_i;
-    force[j] -= out.force_i;
-    torque[i] += out.torque_i;
-    torque[j] += out.torque_j;
-    ++res.contacts;
-  });
+    // pass 1: branch-free, vectorisable
+    detail::noncontact_row(m, gx, gy, gz, gr, xi, yi, zi, ri, ri3, gap_cutoff, h_min, a64, fx, fy, fz, touch);
+    // pass 2: accumulate in partner order; the full kernel for the few contacts
+    Vec3 fi{};
+    for (std::size_t k = 0; k < m; ++k) {
+      const std::uint32_t j = js[k];
+      const Vec3 f{fx[k], fy[k], fz[k]};
+      fi += f;
+      force[j] -= f;
+      if (touch[k] == 0.0) continue;
+      const Vec3 dx = s.pos[j] - s.pos[i];
+      const double d = norm(dx);
+      ContactInput in;
+      in.n = dx / d;
+      in.d = d;
+      in.d_prev = norm(s.pos_prev[j] - s.pos_prev[i]);
+      in.ri = ri;
+      in.rj = gr[k];
+      in.vi = s.vel[i];
+      in.vj = s.vel[j];
+      in.wi = s.omega[i];
+      in.wj = s.omega[j];
+      const ContactOutput out = paper_contact(p, in);
+      fi += out.force_i;
+      force[j] -= out.force_i;
+      torque[i] += out.torque_i;
+      torque[j] += out.torque_j;
+      ++res.contacts;
+    }
+    force[i] += fi;
+  }
   return res;
 }
-
-inline constexpr double no_cutoff = std::numeric_limits<double>::infinity();
 
 }  // namespace dustagg

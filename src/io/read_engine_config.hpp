@@ -13,7 +13,8 @@ namespace dustagg {
 //   contact.k_in [g/s^2] (optional: fixes k_in instead of the stiffness rule)
 //   stiffness.kappa = 3000, stiffness.dmax = 0.1, stiffness.v_floor [cm/s] = 1
 //   engine.c = 0.01, engine.pair_search = "cutoff" | "exact",
-//   engine.cutoff_gap [largest radius] = 8, engine.skin [largest radius] = 0.5
+//   engine.cutoff_gap [r_ref] = 9, engine.skin [r_ref] = 0.5,
+//   r_ref = <r^3>^(1/3) of the spheres present
 EngineConfig read_engine_config(Config& cfg);
 
 }  // namespace dustagg

@@ -34,6 +34,7 @@ void VerletList::build(const SphereStore& s) {
   pos_at_build_ = s.pos;
   start_.assign(n + 1, 0);
   partner_.clear();
+  longest_ = 0;
   if (n < 2) return;
 
   const double r_max = s.max_radius();
@@ -84,6 +85,7 @@ void VerletList::build(const SphereStore& s) {
       }
     }
     std::sort(mine.begin(), mine.end());
+    longest_ = std::max(longest_, mine.size());
     partner_.insert(partner_.end(), mine.begin(), mine.end());
     start_[i + 1] = static_cast<std::uint32_t>(partner_.size());
   }

@@ -5,6 +5,7 @@
 // than skin/2 since the build. The force loop applies the exact cutoff
 // (gap < gap_cutoff) itself, so forces never depend on when the list was built.
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "state/sphere_store.hpp"
@@ -27,6 +28,11 @@ class VerletList {
       for (std::uint32_t k = start_[i]; k < start_[i + 1]; ++k) f(i, partner_[k]);
   }
 
+  std::span<const std::uint32_t> row(std::uint32_t i) const {
+    return {partner_.data() + start_[i], start_[i + 1] - start_[i]};
+  }
+  std::uint32_t rows() const { return static_cast<std::uint32_t>(start_.size()) - 1; }
+  std::size_t longest_row() const { return longest_; }
   std::size_t pair_count() const { return partner_.size(); }
   std::uint64_t builds() const { return builds_; }
   double gap_cutoff() const { return gap_cutoff_; }
@@ -38,6 +44,7 @@ class VerletList {
   double skin_;
   bool valid_ = false;
   std::uint64_t builds_ = 0;
+  std::size_t longest_ = 0;
   std::vector<std::uint32_t> start_{0};
   std::vector<std::uint32_t> partner_;
   std::vector<Vec3> pos_at_build_;
