@@ -1,5 +1,10 @@
 find_package(benchmark REQUIRED)
 
+# metrics
+add_executable(bench_metrics bench_metrics.cpp)
+target_include_directories(bench_metrics PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # metrics/test_shapes.hpp
+target_link_libraries(bench_metrics PRIVATE dustagg_metrics benchmark::benchmark_main)
+
 # engine
 add_executable(cutoff_study cutoff_study.cpp)
 target_link_libraries(cutoff_study PRIVATE dustagg_experiments)

@@ -1,0 +1,27 @@
+#pragma once
+// Mean coordination number (SPEC section 7): 2 x (number of pairs in
+// contact) / N, where spheres i and j are in contact when
+//   |x_i - x_j| <= (r_i + r_j) (1 + kContactTolerance).
+// The relative tolerance 1e-9 lets spheres that touch exactly in exact
+// arithmetic (d = r_i + r_j up to round-off in the file's decimal positions,
+// ~1e-15 relative for positions printed with 17 digits, ~1e-10 for ~10 digits)
+// count as touching, while gaps of a nanometre on a micron grain do not.
+// Pair search: cell list (cell side 2 r_max (1 + tol)), O(N log N).
+#include <cstddef>
+#include <span>
+
+#include "core/vec3.hpp"
+
+namespace dustagg::metrics {
+
+inline constexpr double kContactTolerance = 1e-9;
+
+// Number of unordered pairs in contact.
+std::size_t count_contacts(std::span<const Vec3> x, std::span<const double> r,
+                           double relative_tolerance = kContactTolerance);
+
+// 2 * count_contacts / N (0 for N = 1).
+double mean_coordination(std::span<const Vec3> x, std::span<const double> r,
+                         double relative_tolerance = kContactTolerance);
+
+}  // namespace dustagg::metrics

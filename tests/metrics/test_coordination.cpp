@@ -1,0 +1,51 @@
+// Mean coordination number: 2 x contacts / N, contact when
+// d <= (r_i + r_j)(1 + 1e-9).
+#include <gtest/gtest.h>
+
+#include "metrics/coordination.hpp"
+#include "test_shapes.hpp"
+
+using namespace dustagg;
+using namespace dustagg::metrics;
+
+TEST(Coordination, LatticesHaveClosedFormCounts) {
+  // Chain of n: n - 1 contacts -> 2 (n-1)/n. Square n x n sheet: 2 n (n-1)
+  // contacts -> 4 (n-1)/n. Simple-cubic n^3 block: 3 n^2 (n-1) contacts ->
+  // 6 (n-1)/n. Diagonal neighbours are 2 sqrt2 apart: not in contact.
+  EXPECT_DOUBLE_EQ(mean_coordination(test_shapes::chain(10).x, test_shapes::chain(10).r), 1.8);
+  const auto sh = test_shapes::sheet(7, 7);
+  EXPECT_EQ(count_contacts(sh.x, sh.r), 2u * 7u * 6u);
+  const auto b = test_shapes::cubic_block(12);
+  EXPECT_EQ(count_contacts(b.x, b.r), 3u * 144u * 11u);
+  EXPECT_DOUBLE_EQ(mean_coordination(b.x, b.r), 6.0 * 11.0 / 12.0);
+  // Cube of 8: each corner touches 3 -> 12 edges, coordination 3.
+  const auto c = test_shapes::cube_of_8();
+  EXPECT_DOUBLE_EQ(mean_coordination(c.x, c.r), 3.0);
+}
+
+TEST(Coordination, TouchingToleranceIsRelative1e9) {
+  // Unit spheres at d = 2 (1 + delta): touching for delta <= 1e-9.
+  for (double scale : {1e-4, 1.0, 1e3}) {  // [cm]: micron grains to metre boulders
+    const std::vector<double> r{scale, scale};
+    const auto at = [&](double delta) {
+      return count_contacts(std::vector<Vec3>{{0, 0, 0}, {2 * scale * (1 + delta), 0, 0}}, r);
+    };
+    EXPECT_EQ(at(0.0), 1u);
+    EXPECT_EQ(at(5e-10), 1u);
+    EXPECT_EQ(at(-0.1), 1u);  // overlapping counts
+    EXPECT_EQ(at(2e-9), 0u);
+    EXPECT_EQ(at(1e-3), 0u);
+  }
+}
+
+TEST(Coordination, MatchesBruteForceOnBallisticAggregate) {
+  const auto s = test_shapes::ballistic_aggregate(400, 12);
+  std::size_t brute = 0;
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    for (std::size_t j = i + 1; j < s.x.size(); ++j)
+      if (norm(s.x[i] - s.x[j]) <= (s.r[i] + s.r[j]) * (1 + kContactTolerance)) ++brute;
+  EXPECT_EQ(count_contacts(s.x, s.r), brute);
+  // Ballistic sticking makes a tree (one contact per new sphere), with a few
+  // extra accidental contacts: N - 1 <= contacts.
+  EXPECT_GE(brute, s.x.size() - 1);
+}
