@@ -1,0 +1,114 @@
+// The cutoff Verlet list against the exact all-pairs sum.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "experiments/test_aggregates.hpp"
+#include "growth/aim.hpp"
+#include "integrator/engine.hpp"
+#include "integrator/engine_config.hpp"
+#include "interaction/pair_forces.hpp"
+#include "neighbour/all_pairs.hpp"
+#include "neighbour/verlet_list.hpp"
+
+using namespace dustagg;
+
+namespace {
+SphereStore aggregate(int kind, std::size_t n) {
+  return kind == 0 ? compact_fcc_aggregate(n, 1e-5, 2.25) : porous_ballistic_aggregate(n, MonomerRadii{}, 2.25, 3);
+}
+}  // namespace
+
+// The list only decides which pairs are visited; the cutoff itself is applied
+// in the force loop, so list and all-pairs with the same cutoff agree bit for bit.
+TEST(PairSearch, VerletListEqualsAllPairsWithTheSameCutoffExactly) {
+  for (int kind : {0, 1}) {
+    SphereStore a = aggregate(kind, 400);
+    SphereStore b = a;
+    const ContactParams p;
+    const double rc = 4.0 * reference_radius(a);
+    VerletList list(rc, 0.5e-5);
+    list.build(a);
+    AllPairs all;
+    all.update(b);
+    compute_pair_forces(a, p, rc, list);
+    compute_pair_forces(b, p, rc, all);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.force[i], b.force[i]) << "sphere " << i;
+      ASSERT_EQ(a.torque[i], b.torque[i]) << "sphere " << i;
+    }
+  }
+}
+
+// The documented bound (results/cutoff_study.md): with the default cutoff every
+// sphere's net force is within 1e-3 F_vdw(h_min; r0, r0) of the exact sum.
+TEST(PairSearch, DefaultCutoffErrorIsBelowTheDocumentedBound) {
+  const EngineConfig cfg;
+  const ContactParams p;
+  const double f0 = vdw::force(p.h_min, 1e-5, 1e-5, p.hamaker);
+  for (int kind : {0, 1}) {
+    for (std::size_t n : {300, 1000}) {
+      SphereStore a = aggregate(kind, n);
+      SphereStore b = a;
+      const double rc = cfg.cutoff_gap * reference_radius(a);
+      VerletList list(rc, cfg.skin * reference_radius(a));
+      list.build(a);
+      AllPairs all;
+      all.update(b);
+      compute_pair_forces(a, p, rc, list);
+      compute_pair_forces(b, p, no_cutoff, all);
+      double worst = 0.0;
+      for (std::size_t i = 0; i < a.size(); ++i) {
+        worst = std::max(worst, norm(a.force[i] - b.force[i]) / f0);
+      }
+      EXPECT_LT(worst, 1e-3) << "kind " << kind << " n " << n;
+      EXPECT_GT(worst, 0.0) << "the cutoff must matter at all for this test to mean something";
+    }
+  }
+}
+
+// Forces never depend on when the list was rebuilt: two runs with different
+// skins (so different rebuild times) are identical bit for bit.
+TEST(PairSearch, TrajectoryDoesNotDependOnTheSkin) {
+  SphereStore a = aggregate(1, 60);
+  Rng rng({11});
+  for (auto& v : a.vel) v = {rng.normal() * 30, rng.normal() * 30, rng.normal() * 30};
+  SphereStore b = a;
+  EngineConfig cfg;
+  EngineSettings sa = resolve(cfg, a, 6.1);
+  EngineSettings sb = sa;
+  sa.skin = 0.05e-5;
+  sb.skin = 1.0e-5;
+  Engine ea(a, sa), eb(b, sb);
+  ea.run(3000);
+  eb.run(3000);
+  EXPECT_GT(ea.list_builds(), eb.list_builds());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_EQ(a.pos[i], b.pos[i]) << i;
+    ASSERT_EQ(a.vel[i], b.vel[i]) << i;
+    ASSERT_EQ(a.omega[i], b.omega[i]) << i;
+  }
+}
+
+// After arbitrary motion within skin/2 the list still holds every pair inside the cutoff.
+TEST(PairSearch, ListHoldsEveryPairInsideTheCutoff) {
+  SphereStore s = aggregate(1, 500);
+  const double rc = 3e-5, skin = 1e-5;
+  VerletList list(rc, skin);
+  list.build(s);
+  Rng rng({5});
+  for (auto& x : s.pos) {
+    const Vec3 u = random_direction(rng);
+    x += u * (0.49 * skin);
+  }
+  EXPECT_FALSE(list.update(s));  // nobody moved more than skin/2: no rebuild needed
+  std::size_t inside = 0, listed_inside = 0;
+  for (std::uint32_t i = 0; i < s.size(); ++i)
+    for (std::uint32_t j = i + 1; j < s.size(); ++j)
+      if (norm(s.pos[j] - s.pos[i]) - s.radius[i] - s.radius[j] < rc) ++inside;
+  list.for_each_pair(s, [&](std::uint32_t i, std::uint32_t j) {
+    if (norm(s.pos[j] - s.pos[i]) - s.radius[i] - s.radius[j] < rc) ++listed_inside;
+  });
+  EXPECT_GT(inside, 0u);
+  EXPECT_EQ(inside, listed_inside);
+}
