@@ -14,11 +14,16 @@
 // N(L) = 1). D_box is the least-squares slope of log N against log(1/eps)
 // over all sizes. Needs L >= 8 r_min (at least 7 sizes), else NaN + warning.
 // Measured on shapes of known dimension (tests/metrics/test_fractal_dimension.cpp):
-// straight chain of 1024 -> ~1.07, flat 64x64 sheet -> ~2.06, compact 16^3
-// cube -> ~3.00 (the thickness of a line or sheet is resolved at the
-// smallest sizes, which pushes D_box up slightly).
+// straight chain of 1000 -> 1.068, flat 64 x 64 sheet -> 2.045, compact
+// 16^3 cube -> 2.896. The monomers' thickness, resolved at the smallest
+// sizes, raises D for a line or sheet; the few, coarsely quantised boxes at
+// the largest sizes (a cube in 1, 8, 8, 27... boxes) lower it for a block.
+// An elongated compact block is lower still (a 32 x 24 x 20 block gives
+// 2.77): at boxes larger than its short sides it looks lower-dimensional.
 // compute_metrics() calls it on principal-frame coordinates, so the result
-// does not depend on the aggregate's orientation in the file.
+// does not depend on the aggregate's orientation in the file (except for
+// shapes with equal principal moments, e.g. a cube, whose principal frame is
+// arbitrary: a cube turned off the grid axes gives ~2.5 instead of 2.9).
 //
 // Mass-radius relation: M(<R) = sum of r_i^3 of the spheres whose centre lies
 // within R of the centre of mass; D_mr is the least-squares slope of log M

@@ -12,6 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "metrics/aggregate_metrics.hpp"
+#include "test_shapes.hpp"
+
 namespace {
 const std::string data = std::string(DUSTAGG_SOURCE_DIR) + "/tests/metrics/data/";
 
@@ -132,4 +135,27 @@ TEST(CliMetrics, BadInputFailsWithFileAndLine) {
   EXPECT_NE(density.err.find("--density"), std::string::npos) << density.err;
   const auto format = run("'" + data + "dimer_plain.txt' --format xml");
   EXPECT_NE(format.rc, 0);
+}
+
+// A 300-sphere BPCA aggregate in micron-sized monomers, [cm], written with 17
+// significant digits from test_shapes::ballistic_aggregate(300, 2024, 1e-4):
+// every dimensionless metric must equal that of the same aggregate built
+// with unit radii (shape metrics do not depend on the length unit).
+TEST(CliMetrics, RealisticFileMatchesLibraryAndIsUnitFree) {
+  const auto r = run("'" + data + "bpca300_um.txt' --format json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;  // 300 spheres: every value defined
+  const auto j = nlohmann::json::parse(r.out)[0];
+  const auto s = dustagg::test_shapes::ballistic_aggregate(300, 2024);
+  const auto m = dustagg::metrics::compute_metrics(s.x, s.r);
+  EXPECT_EQ(j["N"], 300);
+  EXPECT_NEAR(j["P_abc"].get<double>(), m.P_abc, 1e-9);
+  EXPECT_NEAR(j["P_KBM"].get<double>(), m.P_KBM, 1e-9);
+  EXPECT_NEAR(j["P_gcs"].get<double>(), m.P_gcs, 1e-9);
+  EXPECT_NEAR(j["A"].get<double>(), m.asymmetry, 1e-9);
+  EXPECT_NEAR(j["S"].get<double>(), m.stretch, 1e-9);
+  EXPECT_NEAR(j["D_f_box"].get<double>(), m.D_f_box, 1e-6);
+  EXPECT_NEAR(j["D_f_mass_radius"].get<double>(), m.D_f_mass_radius, 1e-6);
+  EXPECT_NEAR(j["coordination"].get<double>(), m.coordination, 1e-12);
+  EXPECT_NEAR(j["a_eff"].get<double>(), 1e-4 * m.a_eff, 1e-13);
 }

@@ -14,6 +14,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 
 #include "core/rng.hpp"
 #include "metrics/aggregate_metrics.hpp"
@@ -91,4 +92,32 @@ TEST(FractalDimension, LeastSquaresSlope) {
   const std::vector<double> x{0, 1, 2, 3}, y{1, 3.5, 6, 8.5};
   EXPECT_DOUBLE_EQ(least_squares_slope(x, y), 2.5);
   EXPECT_TRUE(std::isnan(least_squares_slope(std::vector<double>{1}, std::vector<double>{2})));
+}
+
+TEST(FractalDimension, CountIsMinimumOverTheEightGridOrigins) {
+  // fractal_dimension.hpp: N(eps) = min over origins lo - eps + {0, eps/2}^3.
+  // Recompute that minimum with occupied_boxes and check that the shifted
+  // origins matter (some size where the aligned grid alone needs more boxes).
+  const auto s = test_shapes::ballistic_aggregate(200, 9);
+  std::vector<std::string> w;
+  const auto fit = box_counting_dimension(s.x, s.r, w);
+  ASSERT_GE(fit.scale.size(), 7u);
+  Vec3 lo{1e300, 1e300, 1e300};
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    for (int d = 0; d < 3; ++d) lo[d] = std::min(lo[d], s.x[i][d] - s.r[i]);
+  bool shift_helped = false;
+  for (std::size_t k = 0; k < fit.scale.size(); ++k) {
+    const double eps = fit.scale[k];
+    std::size_t best = SIZE_MAX, aligned = 0;
+    for (int m = 0; m < 8; ++m) {
+      const Vec3 o = lo - Vec3{eps, eps, eps} +
+                     Vec3{(m & 1) ? eps / 2 : 0.0, (m & 2) ? eps / 2 : 0.0, (m & 4) ? eps / 2 : 0.0};
+      const std::size_t n = occupied_boxes(s.x, s.r, eps, o);
+      best = std::min(best, n);
+      if (m == 0) aligned = n;
+    }
+    EXPECT_EQ(fit.measure[k], static_cast<double>(best)) << "eps = " << eps;
+    shift_helped = shift_helped || best < aligned;
+  }
+  EXPECT_TRUE(shift_helped);
 }
