@@ -30,8 +30,17 @@ class CellGrid {
     cells_.clear();
     starts_.clear();
     keys_.resize(n);
+    // Cell coordinates relative to the lowest point, clamped to 2^60 so that
+    // the conversion to an integer is always defined. Clamping only merges
+    // far cells (more candidate pairs, never fewer), so it stays correct.
+    Point lo{};
+    for (int d = 0; d < D; ++d) lo[d] = n ? points[0][d] : 0.0;
     for (std::size_t i = 0; i < n; ++i)
-      for (int d = 0; d < D; ++d) keys_[i][d] = static_cast<std::int64_t>(std::floor(points[i][d] / cell));
+      for (int d = 0; d < D; ++d) lo[d] = std::min(lo[d], points[i][d]);
+    constexpr double kMaxCell = 1152921504606846976.0;  // 2^60
+    for (std::size_t i = 0; i < n; ++i)
+      for (int d = 0; d < D; ++d)
+        keys_[i][d] = static_cast<std::int64_t>(std::min(std::floor((points[i][d] - lo[d]) / cell), kMaxCell));
     order_.resize(n);
     std::iota(order_.begin(), order_.end(), std::uint32_t{0});
     std::sort(order_.begin(), order_.end(), [&](std::uint32_t a, std::uint32_t b) {

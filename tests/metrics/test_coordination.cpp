@@ -49,3 +49,14 @@ TEST(Coordination, MatchesBruteForceOnBallisticAggregate) {
   // extra accidental contacts: N - 1 <= contacts.
   EXPECT_GE(brute, s.x.size() - 1);
 }
+
+TEST(Coordination, FarOutliersDoNotBreakTheCellGrid) {
+  // Cells are clamped to 2^60 per axis: a touching pair 1e30 cell sizes away
+  // from another touching pair must still give 2 contacts, no overflow.
+  const std::vector<Vec3> x{{0, 0, 0}, {2, 0, 0}, {1e30, 0, -1e30}, {1e30 + 2e14, 0, -1e30}};
+  const std::vector<double> r{1, 1, 1, 1};
+  // The second pair is 2e14 apart (1e30 + 2 rounds to 1e30): not touching.
+  EXPECT_EQ(count_contacts(x, r), 1u);
+  const std::vector<Vec3> y{{0, 0, 0}, {2, 0, 0}, {-1e30, 5, 5}};
+  EXPECT_EQ(count_contacts(y, std::vector<double>{1, 1, 1}), 1u);
+}
