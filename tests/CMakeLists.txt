@@ -15,7 +15,7 @@ endfunction()
 
 dustagg_test(core DEPS dustagg_core)
 dustagg_test(physics DEPS dustagg_physics dustagg_state)
-dustagg_test(engine DEPS dustagg_experiments dustagg_integrator)
+dustagg_test(engine DEPS dustagg_experiments dustagg_growth dustagg_integrator)
 dustagg_test(io DEPS dustagg_io nlohmann_json::nlohmann_json)
 add_dependencies(test_io dustagg)
 dustagg_test(metrics DEPS dustagg_metrics dustagg_io)

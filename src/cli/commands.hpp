@@ -7,5 +7,7 @@ namespace dustagg::cli {
 
 void add_pair_command(CLI::App& app);
 void add_metrics_command(CLI::App& app);
+void add_grow_command(CLI::App& app);
+void add_library_command(CLI::App& app);
 
 }  // namespace dustagg::cli

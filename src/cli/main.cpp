@@ -13,6 +13,8 @@ int main(int argc, char** argv) {
   CLI::App app{"dustagg: soft-sphere DEM growth and structure of cosmic dust aggregates"};
   app.set_version_flag("--version", std::string("dustagg ") + dustagg::version);
   app.require_subcommand(1);
+  dustagg::cli::add_grow_command(app);
+  dustagg::cli::add_library_command(app);
   dustagg::cli::add_pair_command(app);
   dustagg::cli::add_metrics_command(app);
   try {

@@ -30,3 +30,10 @@ Aim random_aim(Rng& rng, double target_radius) {
 }
 
 }  // namespace dustagg
+
+namespace dustagg {
+Quat random_rotation(Rng& rng) {
+  Quat q{rng.normal(), {rng.normal(), rng.normal(), rng.normal()}};
+  return normalised(q);
+}
+}  // namespace dustagg

@@ -20,3 +20,11 @@ void perpendicular_basis(const Vec3& u, Vec3& e1, Vec3& e2);
 Aim random_aim(Rng& rng, double target_radius);
 
 }  // namespace dustagg
+
+#include "core/quaternion.hpp"
+
+namespace dustagg {
+// A uniformly random rotation (Haar measure): a uniform unit quaternion from
+// four normal deviates.
+Quat random_rotation(Rng& rng);
+}  // namespace dustagg

@@ -39,7 +39,7 @@ void Engine::forces() {
   std::visit(
       [&](auto& src) {
         src.update(s_);
-        contacts_ = pair_forces_.compute(s_, cfg_.contact, effective_cutoff(), src).contacts;
+        last_ = pair_forces_.compute(s_, cfg_.contact, effective_cutoff(), src);
       },
       source_);
 }
@@ -87,7 +87,7 @@ std::uint64_t Engine::run_with(Source& src, std::uint64_t n, std::uint64_t every
       x[i] += v[i] * dt;
     }
     src.update(s_);
-    contacts_ = pair_forces_.compute(s_, cfg_.contact, cutoff, src).contacts;
+    last_ = pair_forces_.compute(s_, cfg_.contact, cutoff, src);
     kick();
     ++done;
     ++steps_;

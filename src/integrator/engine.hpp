@@ -48,7 +48,8 @@ class Engine {
   const EngineSettings& settings() const { return cfg_; }
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
-  std::uint32_t contacts() const { return contacts_; }
+  std::uint32_t contacts() const { return last_.contacts; }
+  std::uint64_t contact_signature() const { return last_.signature; }
   double effective_cutoff() const { return cfg_.exact_pairs ? no_cutoff : cfg_.gap_cutoff; }
   std::uint64_t list_builds() const;
 
@@ -63,7 +64,7 @@ class Engine {
   PairForces pair_forces_;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
-  std::uint32_t contacts_ = 0;
+  PairForceResult last_;
 };
 
 }  // namespace dustagg

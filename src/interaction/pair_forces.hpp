@@ -27,8 +27,19 @@ namespace dustagg {
 inline constexpr double no_cutoff = std::numeric_limits<double>::infinity();
 
 struct PairForceResult {
-  std::uint32_t contacts = 0;  // pairs with overlap > 0
+  std::uint32_t contacts = 0;   // pairs with overlap > 0
+  std::uint64_t signature = 0;  // order-independent hash of the set of overlapping pairs
 };
+
+// Hash of one contact (i < j); summed (mod 2^64) over contacts it identifies
+// the contact set, so that a contact made and another broken in the same
+// step still change it.
+inline std::uint64_t contact_hash(std::uint32_t i, std::uint32_t j) {
+  std::uint64_t z = (static_cast<std::uint64_t>(i) << 32 | j) + 0x9e3779b97f4a7c15ULL;
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
 
 namespace detail {
 // Pass 1 of a row: for partners k (gathered coordinates gx.., radii gr),
@@ -169,6 +180,7 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
       torque[i] += out.torque_i;
       torque[j] += out.torque_j;
       ++res.contacts;
+      res.signature += contact_hash(i, j);
     }
     force[i] += fi;
   }

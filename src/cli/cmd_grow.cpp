@@ -1,0 +1,69 @@
+// `dustagg grow [CONFIG.toml]`: grows one aggregate (SPEC sections 5-6).
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/growth_run.hpp"
+#include "io/config.hpp"
+#include "io/json_util.hpp"
+
+namespace dustagg::cli {
+namespace {
+
+struct GrowArgs {
+  std::string config_file;
+  std::vector<std::string> sets;
+  std::string n, m, c, t, seed, mode, library, out;
+  bool resume = false, quiet = false;
+};
+
+void run(const GrowArgs& a) {
+  Config cfg = a.config_file.empty() ? Config{} : Config::from_file(a.config_file);
+  auto put = [&](const char* key, const std::string& v, bool quoted = false) {
+    if (!v.empty()) cfg.set(std::string(key) + "=" + (quoted ? "\"" + v + "\"" : v));
+  };
+  put("growth.N", a.n);
+  put("growth.M", a.m);
+  put("growth.C", a.c);
+  put("growth.T", a.t);
+  put("growth.seed", a.seed);
+  put("growth.mode", a.mode, true);
+  put("growth.library", a.library, true);
+  put("output.path", a.out, true);
+  for (const auto& s : a.sets) cfg.set(s);
+  const io::GrowthConfig g = io::read_growth_config(cfg);
+  cfg.reject_unknown();
+  GrowthRunOptions opt;
+  opt.label = "[grow seed " + std::to_string(g.plan.seed) + "]";
+  opt.quiet = a.quiet;
+  opt.resume = a.resume;
+  opt.config = to_json(cfg.resolved());
+  const GrowthRunResult r = run_growth(g, opt, g.snapshots);
+  if (!a.quiet)
+    std::fprintf(stderr, "%s wrote %s (+ .json): N = %zu in %.1f s\n", opt.label.c_str(), g.output.c_str(),
+                 r.state.aggregate.size(), r.wall_seconds);
+}
+
+}  // namespace
+
+void add_grow_command(CLI::App& app) {
+  auto a = std::make_shared<GrowArgs>();
+  auto* sub = app.add_subcommand("grow", "grow one aggregate by sequential collisions or sequential sticking");
+  sub->add_option("config", a->config_file, "TOML configuration file (default: the built-in defaults)");
+  sub->add_option("--N", a->n, "monomers in the final aggregate (growth.N)");
+  sub->add_option("--M", a->m, "monomers per projectile (growth.M)");
+  sub->add_option("--C", a->c, "number of projectiles (growth.C)");
+  sub->add_option("--T", a->t, "temperature [K] (growth.T)");
+  sub->add_option("--seed", a->seed, "random seed (growth.seed)");
+  sub->add_option("--mode", a->mode, "collisions | sticking (growth.mode)");
+  sub->add_option("--library", a->library, "fragment library directory (growth.library)");
+  sub->add_option("--out", a->out, "output file (output.path)");
+  sub->add_option("--set", a->sets, "override any key, e.g. --set collision.duration=fixed");
+  sub->add_flag("--resume", a->resume, "continue from OUT.partial if a previous run was interrupted");
+  sub->add_flag("--quiet", a->quiet, "no progress lines");
+  sub->callback([a] { run(*a); });
+}
+
+}  // namespace dustagg::cli

@@ -1,0 +1,90 @@
+// `dustagg library DIR [CONFIG.toml]`: grows the fragment library (SPEC
+// section 5): K aggregates one monomer at a time, every stage kept.
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cli/commands.hpp"
+#include "cli/growth_run.hpp"
+#include "core/error.hpp"
+#include "core/rng.hpp"
+#include "io/atomic_file.hpp"
+#include "io/config.hpp"
+#include "io/json_util.hpp"
+#include "io/library_file.hpp"
+
+namespace dustagg::cli {
+namespace {
+
+struct LibraryArgs {
+  std::string dir, config_file;
+  std::vector<std::string> sets;
+  long count = 30, size = 300;
+  std::string seed, t;
+  bool quiet = false;
+};
+
+void run(const LibraryArgs& a) {
+  if (a.count < 1) throw ConfigError("--count", std::to_string(a.count), "must be >= 1");
+  if (a.size < 1) throw ConfigError("--size", std::to_string(a.size), "must be >= 1");
+  Config cfg = a.config_file.empty() ? Config{} : Config::from_file(a.config_file);
+  cfg.set("growth.N=" + std::to_string(a.size));
+  cfg.set("growth.M=1");
+  if (!a.seed.empty()) cfg.set("growth.seed=" + a.seed);
+  if (!a.t.empty()) cfg.set("growth.T=" + a.t);
+  for (const auto& s : a.sets) cfg.set(s);
+  io::GrowthConfig g = io::read_growth_config(cfg);
+  cfg.reject_unknown();
+  if (g.plan.mode != GrowthMode::collisions)
+    throw ConfigError("growth.mode", "\"sticking\"", "a fragment library is grown by collisions");
+  namespace fs = std::filesystem;
+  fs::create_directories(a.dir);
+  nlohmann::ordered_json meta;
+  meta["program"] = "dustagg";
+  meta["count"] = a.count;
+  meta["size"] = a.size;
+  meta["config"] = to_json(cfg.resolved());
+  io::write_file_atomically((fs::path(a.dir) / "library.json").string(), meta.dump(2) + "\n");
+
+  const std::uint64_t base_seed = g.plan.seed;
+  for (long k = 0; k < a.count; ++k) {
+    const std::string path = io::library_aggregate_path(a.dir, static_cast<std::size_t>(k));
+    if (fs::exists(path)) {
+      if (!a.quiet) std::fprintf(stderr, "[library] %s exists, kept\n", path.c_str());
+      continue;
+    }
+    io::GrowthConfig gk = g;
+    std::uint64_t mix = base_seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(k);
+    gk.plan.seed = splitmix64(mix);  // aggregate k's own stream
+    gk.output = path + ".final";
+    GrowthRunOptions opt;
+    opt.label = "[library " + std::to_string(k + 1) + "/" + std::to_string(a.count) + "]";
+    opt.quiet = a.quiet;
+    opt.config = to_json(cfg.resolved());
+    const GrowthRunResult r = run_growth(gk, opt, true);
+    // the stage file is the library aggregate; the final state's sidecar holds its records
+    io::write_library_stages(path, r.stages, g.engine.density);
+    fs::rename(gk.output + ".json", path + ".json");
+    fs::remove(gk.output);
+  }
+}
+
+}  // namespace
+
+void add_library_command(CLI::App& app) {
+  auto a = std::make_shared<LibraryArgs>();
+  auto* sub = app.add_subcommand("library", "grow a fragment library: K aggregates by monomers, every stage kept");
+  sub->add_option("dir", a->dir, "library directory (created; finished aggregates in it are kept)")->required();
+  sub->add_option("config", a->config_file, "TOML configuration file (growth.N and growth.M are set by --size)");
+  sub->add_option("--count", a->count, "number of aggregates K")->capture_default_str();
+  sub->add_option("--size", a->size, "monomers per aggregate")->capture_default_str();
+  sub->add_option("--seed", a->seed, "base seed (growth.seed)");
+  sub->add_option("--T", a->t, "temperature [K] (growth.T)");
+  sub->add_option("--set", a->sets, "override any key");
+  sub->add_flag("--quiet", a->quiet, "no progress lines");
+  sub->callback([a] { run(*a); });
+}
+
+}  // namespace dustagg::cli

@@ -1,0 +1,119 @@
+#include "cli/growth_run.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "core/error.hpp"
+#include "core/version.hpp"
+#include "io/aggregate_file.hpp"
+#include "io/growth_records.hpp"
+#include "io/library_file.hpp"
+
+namespace dustagg::cli {
+namespace {
+
+Projectile stage_of(const SphereStore& s) {
+  Projectile p;
+  p.pos = s.pos;
+  p.vel = s.vel;
+  p.omega = s.omega;
+  p.radius = s.radius;
+  return p;
+}
+
+nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOptions& opt, const GrowthState& st,
+                                double wall, bool complete) {
+  nlohmann::ordered_json j;
+  j["program"] = "dustagg";
+  j["version"] = version;
+  j["complete"] = complete;
+  j["seed"] = g.plan.seed;
+  j["N"] = g.plan.N;
+  j["M"] = g.plan.M;
+  j["C"] = g.plan.C;
+  j["mode"] = to_string(g.plan.mode);
+  j["projectiles_used"] = st.projectiles_used;
+  j["wall_time_s"] = wall;
+  j["config"] = opt.config;
+  auto recs = nlohmann::ordered_json::array();
+  for (const auto& r : st.records) recs.push_back(io::to_json(r));
+  j["collisions"] = recs;
+  if (complete) j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
+  return j;
+}
+
+std::optional<GrowthState> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
+  std::ifstream in(partial + ".json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  if (nlohmann::json(opt.config) != j.at("config"))
+    throw ConfigError("--resume", "\"" + partial + "\"",
+                      "the checkpoint was made with a different configuration; remove it or run without --resume");
+  GrowthState st;
+  st.aggregate = io::read_aggregate_state(partial, density);
+  st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
+  for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
+  return st;
+}
+
+}  // namespace
+
+GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  const std::string partial = g.output + ".partial";
+  GrowthRunResult res;
+
+  std::optional<FragmentLibrary> library;
+  GrowthPlan plan = g.plan;
+  if (plan.M > 1) {
+    library = io::read_library(g.library_dir, g.engine.density);
+    if (plan.M > library->max_stage())
+      throw ConfigError("growth.M", std::to_string(plan.M),
+                        "is larger than the library's size " + std::to_string(library->max_stage()) + " (" +
+                            g.library_dir + ")");
+    plan.library = &*library;
+  }
+
+  std::optional<GrowthState> resume;
+  if (opt.resume) {
+    resume = load_checkpoint(partial, opt, g.engine.density);
+    if (resume && keep_stages)
+      throw ConfigError("--resume", "\"" + partial + "\"", "cannot resume a run that keeps every stage; start it again");
+    if (resume && !opt.quiet)
+      std::fprintf(stderr, "%s resuming from %s after %u of %u projectiles\n", opt.label.c_str(), partial.c_str(),
+                   resume->projectiles_used, plan.C);
+  }
+
+  GrowthCallbacks cb;
+  cb.on_stage = [&](const GrowthState& st) {
+    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
+    if (st.projectiles_used < plan.C) io::write_aggregate(partial, st.aggregate, metadata(g, opt, st, wall, false));
+    if (opt.quiet || st.records.empty()) return;
+    const CollisionRecord& r = st.records.back();
+    const double done = static_cast<double>(st.projectiles_used - 1), todo = static_cast<double>(plan.C - 1);
+    const double eta = done > 0 ? wall / done * (todo - done) : 0.0;
+    if (plan.mode == GrowthMode::sticking)
+      std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index, plan.C - 1,
+                   st.aggregate.size(), r.misses, wall);
+    else
+      std::fprintf(stderr, "%s %u/%u N=%zu v=%.3g cm/s t=%.3g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
+                   opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
+                   static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
+                   r.contacts, wall, eta);
+  };
+  res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
+  res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
+  io::write_aggregate(g.output, res.state.aggregate, metadata(g, opt, res.state, res.wall_seconds, true));
+  if (g.snapshots && keep_stages)
+    io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
+  std::filesystem::remove(partial);
+  std::filesystem::remove(partial + ".json");
+  return res;
+}
+
+}  // namespace dustagg::cli

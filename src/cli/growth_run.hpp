@@ -1,0 +1,31 @@
+#pragma once
+// Running one growth for the CLI: progress lines on stderr, a checkpoint after
+// every stage (PATH.partial + .json, atomic), resume from it, and the final
+// aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "growth/grow.hpp"
+#include "io/read_growth_config.hpp"
+
+namespace dustagg::cli {
+
+struct GrowthRunOptions {
+  std::string label;                     // prefix of progress lines
+  bool quiet = false;
+  bool resume = false;
+  nlohmann::ordered_json config;         // the full resolved configuration (metadata)
+};
+
+struct GrowthRunResult {
+  GrowthState state;
+  LibraryAggregate stages;  // every stage, when asked for
+  double wall_seconds = 0.0;
+};
+
+// Grows plan into g.output (checkpointing on the way) and writes it with metadata.
+GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages);
+
+}  // namespace dustagg::cli

@@ -1,0 +1,152 @@
+#include "growth/collision.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "core/error.hpp"
+#include "growth/aim.hpp"
+#include "growth/ballistic_sticking.hpp"
+#include "growth/connectivity.hpp"
+#include "growth/rigid_motion.hpp"
+#include "growth/thermal_speed.hpp"
+#include "integrator/engine.hpp"
+
+namespace dustagg {
+
+void validate(const CollisionSettings& c) {
+  auto positive = [](const char* key, double v) {
+    if (!std::isfinite(v) || v <= 0.0) throw ConfigError(key, std::to_string(v), "must be a finite number > 0");
+  };
+  positive("growth.T", c.temperature);
+  positive("collision.max_time", c.max_time);
+  positive("collision.settle_window", c.settle_window);
+  positive("collision.settle_energy", c.settle_energy);
+  if (c.check_every < 1) throw ConfigError("collision.check_every", std::to_string(c.check_every), "must be >= 1");
+  if (c.max_retries < 0) throw ConfigError("collision.max_retries", std::to_string(c.max_retries), "must be >= 0");
+  if (!(c.connect_factor >= 1.0)) throw ConfigError("collision.connect_factor", std::to_string(c.connect_factor), "must be >= 1");
+  if (std::isnan(c.initial_gap)) throw ConfigError("collision.initial_gap", "nan", "must be a number [cm]");
+}
+
+double target_radius(const SphereStore& s) {
+  const Vec3 c = s.centre_of_mass();
+  double r = 0.0;
+  for (const auto& x : s.pos) r = std::max(r, norm(x - c));
+  return r;
+}
+
+namespace {
+
+struct Placement {
+  std::vector<Vec3> touch;  // projectile centres at first touch
+  Vec3 direction;
+  double offset = 0.0;
+  std::uint32_t misses = 0;
+};
+
+Placement aim_projectile(const SphereStore& target, const Projectile& proj, Rng& rng) {
+  const Vec3 cm = target.centre_of_mass();
+  const double r_t = target_radius(target);
+  double reach = 0.0, proj_reach = 0.0;
+  for (std::size_t i = 0; i < target.size(); ++i) reach = std::max(reach, norm(target.pos[i] - cm) + target.radius[i]);
+  for (std::size_t k = 0; k < proj.size(); ++k) proj_reach = std::max(proj_reach, norm(proj.pos[k]) + proj.radius[k]);
+  const double back = 2.0 * (reach + proj_reach);
+  Placement pl;
+  std::vector<Vec3> start(proj.size());
+  for (;;) {
+    const Aim aim = random_aim(rng, r_t);
+    const Vec3 origin = cm + aim.offset - back * aim.direction;
+    for (std::size_t k = 0; k < proj.size(); ++k) start[k] = origin + proj.pos[k];
+    const auto t = first_touch(target.pos, target.radius, start, proj.radius, aim.direction);
+    if (t) {
+      pl.touch.resize(start.size());
+      for (std::size_t k = 0; k < start.size(); ++k) pl.touch[k] = start[k] + *t * aim.direction;
+      pl.direction = aim.direction;
+      pl.offset = norm(aim.offset);
+      return pl;
+    }
+    if (++pl.misses > 1000000) throw RuntimeFailure("collision: a million aims in a row missed the target");
+  }
+}
+
+void recentre(SphereStore& s) { s.translate(s.centre_of_mass()); }
+
+}  // namespace
+
+std::uint32_t stick(SphereStore& target, const Projectile& proj, double density, std::uint64_t seed,
+                    std::uint32_t index) {
+  Rng rng({seed, index, 0});
+  const Placement pl = aim_projectile(target, proj, rng);
+  for (std::size_t k = 0; k < proj.size(); ++k) target.add(pl.touch[k], proj.radius[k], density);
+  recentre(target);
+  return pl.misses;
+}
+
+CollisionRecord collide(SphereStore& target, const Projectile& proj, const EngineConfig& engine,
+                        const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
+                        const CollisionProgress& progress) {
+  validate(settings);
+  const SphereStore before = target;
+  CollisionRecord rec;
+  rec.index = index;
+  const double m_p = proj.mass(engine.density);
+  for (std::uint32_t attempt = 0;; ++attempt) {
+    target = before;
+    Rng rng({seed, index, attempt});
+    const double m_t = target.total_mass();
+    const double v = maxwell_speed(rng, settings.temperature, m_p);
+    const Placement pl = aim_projectile(target, proj, rng);
+    rec.misses += pl.misses;
+    rec.speed = v;
+    rec.offset = pl.offset;
+    rec.target_radius = target_radius(target);
+
+    double r_min = target.min_radius();
+    for (double r : proj.radius) r_min = std::min(r_min, r);
+    const double g0 = settings.initial_gap >= 0.0 ? settings.initial_gap : r_min;
+    const Vec3 v_proj = pl.direction * (v * m_t / (m_t + m_p));
+    const Vec3 v_targ = pl.direction * (-v * m_p / (m_t + m_p));
+    for (auto& u : target.vel) u += v_targ;
+    for (std::size_t k = 0; k < proj.size(); ++k)
+      target.add(pl.touch[k] - g0 * pl.direction, proj.radius[k], engine.density, proj.vel[k] + v_proj, proj.omega[k]);
+
+    const EngineSettings es = resolve(engine, target, v);
+    Engine e(target, es);
+    const double e_coll = 0.5 * (m_t * m_p / (m_t + m_p)) * v * v;
+    const double threshold = settings.settle_energy * e_coll;
+    const auto max_steps = static_cast<std::uint64_t>(std::ceil(settings.max_time / es.dt));
+    const auto window_steps = static_cast<std::uint64_t>(std::ceil(settings.settle_window / es.dt));
+    std::uint64_t calm_since = 0;
+    std::uint64_t last_signature = e.contact_signature();
+    bool settled = false;
+    auto check = [&](const Engine& en) {
+      const double ratio = rigid_motion(en.spheres()).kinetic_internal_centres / threshold;
+      if (progress) progress(en.time(), en.steps(), en.contacts(), ratio);
+      if (settings.fixed_duration) return false;
+      const bool calm = en.contact_signature() == last_signature && ratio < 1.0;
+      last_signature = en.contact_signature();
+      if (!calm) calm_since = en.steps();
+      if (en.steps() - calm_since >= window_steps) {
+        settled = true;
+        return true;
+      }
+      return false;
+    };
+    e.run(max_steps, settings.check_every, check);
+    rec.simulated_time = e.time();
+    rec.steps += e.steps();
+    rec.dt = es.dt;
+    rec.contacts = e.contacts();
+    rec.settled = settled;
+    if (connected_components(target, settings.connect_factor) == 1) break;
+    if (static_cast<int>(attempt) >= settings.max_retries)
+      throw RuntimeFailure("collision " + std::to_string(index) + ": the aggregate was not one connected piece after " +
+                           std::to_string(attempt + 1) + " attempts (collision.max_retries = " +
+                           std::to_string(settings.max_retries) + ")");
+    ++rec.retries;
+  }
+  recentre(target);
+  return rec;
+}
+
+}  // namespace dustagg

@@ -1,0 +1,76 @@
+#pragma once
+// One growth step by a fully simulated collision (SPEC section 5).
+//
+// The projectile gets a Maxwell-Boltzmann speed for its mass at temperature T,
+// an isotropic direction and an offset uniform within +-R_t in both
+// perpendicular directions; aims whose straight path misses are redrawn
+// (counted). It is placed on its line a distance g0 before first touch. The
+// relative velocity is added, in the zero-momentum frame of the pair, to the
+// velocities both already carry. The run then goes on until the system has
+// settled -- no contact made or broken, and internal kinetic energy (kinetic
+// energy of the sphere centres minus that of the centre-of-mass motion and of
+// the rigid rotation of the whole, rigid_motion.hpp) below settle_energy times
+// the collision energy 1/2 mu v^2, all
+// the time over a window settle_window -- or until max_time (the paper's fixed
+// 5e-4 s); in fixed mode it always runs max_time. If the result is not one
+// connected piece the pre-collision state is restored and aim and speed are
+// redrawn, up to max_retries times. Finally the centre of mass is moved to the
+// origin (positions only).
+//
+// Random numbers: the attempt-th try of collision k draws from the stream
+// (seed, k, attempt), so any collision can be replayed alone.
+#include <cstdint>
+#include <functional>
+
+#include "growth/projectile.hpp"
+#include "integrator/engine_config.hpp"
+#include "state/sphere_store.hpp"
+
+namespace dustagg {
+
+struct CollisionSettings {
+  double temperature = 1000.0;     // [K]
+  bool fixed_duration = false;     // always run max_time (reference for the settle criterion)
+  double max_time = 5e-4;          // [s] hard cap, the paper's fixed duration
+  double settle_window = 2e-6;     // [s]
+  double settle_energy = 1e-6;     // internal KE threshold, fraction of 1/2 mu v^2 [-]
+  std::uint64_t check_every = 200; // steps between settle checks
+  double initial_gap = -1.0;       // g0 [cm]; < 0: the smallest monomer radius present
+  int max_retries = 10;
+  double connect_factor = 1.01;    // contact graph: d < factor (ri + rj)
+};
+
+void validate(const CollisionSettings& c);
+
+struct CollisionRecord {
+  std::uint32_t index = 0;        // collision number k (1 = the first collision)
+  double speed = 0.0;             // relative speed [cm/s]
+  double offset = 0.0;            // |offset| of the aim [cm]
+  double target_radius = 0.0;     // R_t [cm]
+  double simulated_time = 0.0;    // [s]
+  std::uint64_t steps = 0;
+  std::uint32_t retries = 0;      // failed attempts before success
+  std::uint32_t misses = 0;       // redrawn aims, all attempts
+  std::uint32_t contacts = 0;     // overlapping pairs at the end
+  bool settled = false;           // stopped by the settle criterion (false: ran to max_time)
+  double dt = 0.0;                // [s]
+};
+
+// Called every check with (engine time [s], steps, contacts, internal KE / threshold).
+using CollisionProgress = std::function<void(double, std::uint64_t, std::uint32_t, double)>;
+
+// Appends the projectile to `target` (which ends re-centred) and returns the
+// record. Throws RuntimeFailure after max_retries failed attempts.
+CollisionRecord collide(SphereStore& target, const Projectile& projectile, const EngineConfig& engine,
+                        const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
+                        const CollisionProgress& progress = {});
+
+// Places a projectile for sequential sticking: it sticks where it first
+// touches, at rest. Returns misses.
+std::uint32_t stick(SphereStore& target, const Projectile& projectile, double density, std::uint64_t seed,
+                    std::uint32_t index);
+
+// Target radius R_t: the largest distance from the centre of mass to a sphere centre [cm].
+double target_radius(const SphereStore& s);
+
+}  // namespace dustagg

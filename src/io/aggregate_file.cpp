@@ -1,0 +1,49 @@
+#include "io/aggregate_file.hpp"
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+
+#include "io/aggregate_text_reader.hpp"
+#include "io/atomic_file.hpp"
+
+namespace dustagg::io {
+
+std::string format_aggregate(const SphereStore& s) {
+  std::string out = std::string("# ") + aggregate_columns + "\n";
+  char buf[512];
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    const Vec3 &x = s.pos[i], &v = s.vel[i], &w = s.omega[i];
+    std::snprintf(buf, sizeof buf, "%.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %d\n", x.x, x.y,
+                  x.z, s.radius[i], s.mass[i], v.x, v.y, v.z, w.x, w.y, w.z, s.body[i]);
+    out += buf;
+  }
+  return out;
+}
+
+void write_aggregate(const std::string& path, const SphereStore& s, const nlohmann::ordered_json& metadata) {
+  // metadata first: a file without its sidecar never looks complete
+  write_file_atomically(path + ".json", metadata.dump(2) + "\n");
+  write_file_atomically(path, format_aggregate(s));
+}
+
+SphereStore read_aggregate_state(const std::string& path, double density) {
+  const AggregateText t = read_aggregate_text(path);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) col[t.columns[c]] = c;
+  for (const char* name : {"vx", "vy", "vz", "wx", "wy", "wz"})
+    if (!col.count(name))
+      throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a dustagg state file (" +
+                                            aggregate_columns + ")");
+  auto value = [&](const char* name, std::size_t i) { return t.values[col.at(name)][i]; };
+  SphereStore s;
+  s.reserve(t.x.size());
+  for (std::size_t i = 0; i < t.x.size(); ++i) {
+    const int body = col.count("body") ? static_cast<int>(value("body", i)) : -1;
+    s.add(t.x[i], t.r[i], density, {value("vx", i), value("vy", i), value("vz", i)},
+          {value("wx", i), value("wy", i), value("wz", i)}, body);
+  }
+  return s;
+}
+
+}  // namespace dustagg::io

@@ -1,0 +1,76 @@
+#include "io/library_file.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+
+#include "core/error.hpp"
+#include "io/aggregate_text_reader.hpp"
+#include "io/atomic_file.hpp"
+#include "state/sphere_store.hpp"
+
+namespace dustagg::io {
+
+std::string library_aggregate_path(const std::string& dir, std::size_t k) {
+  char name[64];
+  std::snprintf(name, sizeof name, "aggregate_%03zu.txt", k + 1);
+  return (std::filesystem::path(dir) / name).string();
+}
+
+std::string format_library_aggregate(const LibraryAggregate& a, double density) {
+  std::string out = "# stage x y z r m vx vy vz wx wy wz body\n";
+  char buf[512];
+  for (std::size_t m = 0; m < a.stages.size(); ++m) {
+    const Projectile& p = a.stages[m];
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const Vec3 &x = p.pos[i], &v = p.vel[i], &w = p.omega[i];
+      std::snprintf(buf, sizeof buf, "%zu %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g %.17g -1\n", m + 1,
+                    x.x, x.y, x.z, p.radius[i], sphere_mass(p.radius[i], density), v.x, v.y, v.z, w.x, w.y, w.z);
+      out += buf;
+    }
+  }
+  return out;
+}
+
+void write_library_stages(const std::string& path, const LibraryAggregate& a, double density) {
+  write_file_atomically(path, format_library_aggregate(a, density));
+}
+
+FragmentLibrary read_library(const std::string& dir, double /*density*/) {
+  namespace fs = std::filesystem;
+  if (!fs::is_directory(dir))
+    throw ConfigError("growth.library", "\"" + dir + "\"", "no such library directory (make one with dustagg library)");
+  FragmentLibrary lib;
+  lib.source = dir;
+  for (std::size_t k = 0;; ++k) {
+    const std::string path = library_aggregate_path(dir, k);
+    if (!fs::exists(path)) break;
+    const AggregateText t = read_aggregate_text(path);
+    std::map<std::string, std::size_t> col;
+    for (std::size_t c = 0; c < t.columns.size(); ++c) col[t.columns[c]] = c;
+    for (const char* name : {"stage", "vx", "vy", "vz", "wx", "wy", "wz"})
+      if (!col.count(name)) throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a library file");
+    LibraryAggregate a;
+    for (std::size_t i = 0; i < t.x.size(); ++i) {
+      const auto stage = static_cast<std::size_t>(t.values[col["stage"]][i]);
+      if (stage < 1 || stage > a.stages.size() + 1)
+        throw AggregateFileError(path, i + 2, "stages must count up from 1");
+      if (stage == a.stages.size() + 1) a.stages.emplace_back();
+      Projectile& p = a.stages.back();
+      p.pos.push_back(t.x[i]);
+      p.radius.push_back(t.r[i]);
+      p.vel.push_back({t.values[col["vx"]][i], t.values[col["vy"]][i], t.values[col["vz"]][i]});
+      p.omega.push_back({t.values[col["wx"]][i], t.values[col["wy"]][i], t.values[col["wz"]][i]});
+    }
+    for (std::size_t m = 0; m < a.stages.size(); ++m)
+      if (a.stages[m].size() != m + 1)
+        throw AggregateFileError(path, 0, "stage " + std::to_string(m + 1) + " holds " +
+                                              std::to_string(a.stages[m].size()) + " spheres, not " + std::to_string(m + 1));
+    lib.aggregates.push_back(std::move(a));
+  }
+  if (lib.aggregates.empty())
+    throw ConfigError("growth.library", "\"" + dir + "\"", "holds no aggregate_001.txt (make one with dustagg library)");
+  return lib;
+}
+
+}  // namespace dustagg::io

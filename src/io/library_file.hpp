@@ -1,0 +1,26 @@
+#pragma once
+// Fragment-library files. A library is a directory:
+//   DIR/library.json          metadata: count, size, the full resolved growth configuration
+//   DIR/aggregate_NNN.txt     one grown aggregate, every stage:
+//       # stage x y z r m vx vy vz wx wy wz body
+//     stage M lists the first M spheres as they were right after the aggregate
+//     reached M monomers; numpy: a = numpy.loadtxt(f); a[a[:, 0] == M, 1:]
+//   DIR/aggregate_NNN.txt.json  its per-collision records
+// Aggregate files are written atomically when complete, so an interrupted
+// `dustagg library` run keeps every finished aggregate and resumes after them.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "growth/fragment_library.hpp"
+
+namespace dustagg::io {
+
+std::string library_aggregate_path(const std::string& dir, std::size_t k);  // k from 0
+std::string format_library_aggregate(const LibraryAggregate& a, double density);
+void write_library_stages(const std::string& path, const LibraryAggregate& a, double density);  // atomic
+// Reads a library directory; throws ConfigError (key growth.library) naming the
+// path if it is missing or holds no aggregate, AggregateFileError for bad files.
+FragmentLibrary read_library(const std::string& dir, double density);
+
+}  // namespace dustagg::io
