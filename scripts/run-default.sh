@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Set-up + build + the main job on the small embedded default configuration.
+# Set-up + build + the main job: grow one aggregate from configs/default.toml
+# (30 monomers at 1000 K) and print its structure metrics.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
 mkdir -p out
-./build/release/dustagg pair --temperature 1000 | tee out/pair_1000K.json
+./build/release/dustagg grow configs/default.toml
+./build/release/dustagg metrics out/default_N30.txt
