@@ -35,6 +35,8 @@ void engine_steps(benchmark::State& state, int kind, bool exact) {
       benchmark::Counter(ps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["N"] = static_cast<double>(n);
   state.counters["contacts"] = e.contacts();
+  state.counters["far_refresh_per_step"] =
+      static_cast<double>(e.far_refreshes()) / static_cast<double>(state.iterations() * chunk);
 }
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "interaction/pair_forces.hpp"
 #include "neighbour/all_pairs.hpp"
 #include "neighbour/verlet_list.hpp"
+#include "core/rng.hpp"
 #include "physics/van_der_waals.hpp"
 
 using namespace dustagg;
@@ -39,6 +40,32 @@ Errors cutoff_error(SphereStore s, const ContactParams& p, double gap_cutoff, do
   return e;
 }
 }  // namespace
+
+// Error of holding the far pairs' forces (engine.far_gap / engine.far_refresh):
+// forces with far pairs computed at the configuration before a displacement
+// of every sphere by `move` in a random direction (the largest motion before
+// a refresh is due), against all pairs computed after it, same cutoff.
+double hold_error(SphereStore s, const ContactParams& p, double gap_cutoff, double near_gap, double move, double r0) {
+  const double r_ref = reference_radius(s);
+  VerletList list(gap_cutoff, 0.5 * r_ref, near_gap);
+  list.build(s);
+  PairForces held;
+  held.compute(s, p, gap_cutoff, list, true);  // far forces at the start
+  Rng rng({99});
+  for (auto& x : s.pos) {
+    const double z = rng.uniform(-1.0, 1.0), phi = 6.283185307179586 * rng.uniform();
+    const double q = std::sqrt(1.0 - z * z);
+    x += Vec3{q * std::cos(phi), q * std::sin(phi), z} * move;
+  }
+  held.compute(s, p, gap_cutoff, list, false);
+  const std::vector<Vec3> f_held = s.force;
+  PairForces fresh;
+  fresh.compute(s, p, gap_cutoff, list, true);
+  const double f0 = vdw::force(p.h_min, r0, r0, p.hamaker);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < s.size(); ++i) worst = std::max(worst, norm(s.force[i] - f_held[i]) / f0);
+  return worst;
+}
 
 int main() {
   ContactParams p;
@@ -68,6 +95,28 @@ int main() {
           worst.vs_own = std::max(worst.vs_own, e.vs_own);
         }
         std::printf(" %.1e / %.1e |", worst.vs_r0, worst.vs_own);
+      }
+      std::printf("\n");
+      std::fflush(stdout);
+    }
+  }
+  std::printf("\n# Far-force hold\n\n");
+  std::printf("Largest error of any sphere's net force when the far pairs' forces (surface gap beyond far_gap\n"
+              "+ skin at the list build) are held while every sphere moves by far_refresh (the most it can\n"
+              "move before a refresh), against recomputing every pair; units of F_vdw(h_min; r0, r0); default\n"
+              "cutoff 9 r_ref, skin 0.5 r_ref. Rows: far_gap [r_ref]; columns: far_refresh [r_ref].\n\n");
+  const std::vector<double> moves = {1e-4, 1e-3, 1e-2};
+  for (int kind = 0; kind < 2; ++kind) {
+    for (std::size_t n : {300, 1800}) {
+      SphereStore s = kind == 0 ? compact_fcc_aggregate(n, r0, rho) : porous_ballistic_aggregate(n, lognormal, rho, 1);
+      const double rr = reference_radius(s);
+      std::printf("%s N = %zu\n\n| far_gap |", kind == 0 ? "compact fcc" : "porous BPCA", n);
+      for (double m : moves) std::printf(" %g |", m);
+      std::printf("\n|---|---|---|---|\n");
+      for (double g : {1.5, 2.0, 3.0, 4.0}) {
+        std::printf("| %g |", g);
+        for (double m : moves) std::printf(" %.1e |", hold_error(s, p, 9.0 * rr, g * rr, m * rr, r0));
+        std::printf("\n");
       }
       std::printf("\n");
       std::fflush(stdout);

@@ -2,6 +2,7 @@
 // Energy and momentum diagnostics, consistent with the forces actually applied
 // (same pairs, same cutoff, same h_min rule, elastic energy k delta^2 / 4 with
 // the k the spring uses at this step).
+#include <cmath>
 #include <cstdint>
 
 #include "core/vec3.hpp"
@@ -37,12 +38,13 @@ Diagnostics measure(const SphereStore& s, const ContactParams& p, double gap_cut
   d.angular_momentum = s.angular_momentum({});
   const bool cohesion = p.cohesion && p.hamaker > 0.0;
   source.for_each_pair(s, [&](std::uint32_t i, std::uint32_t j) {
-    const double dist = norm(s.pos[j] - s.pos[i]);
+    const double d2 = norm2(s.pos[j] - s.pos[i]);
+    const double dist = std::sqrt(d2);
     const double gap = dist - s.radius[i] - s.radius[j];
     if (gap < 0.0) {
       ++d.contacts;
-      const double dprev = norm(s.pos_prev[j] - s.pos_prev[i]);
-      d.potential_elastic += elastic_energy(hysteretic_k(p, dist, dprev), -gap);
+      const double d2_prev = norm2(s.pos_prev[j] - s.pos_prev[i]);
+      d.potential_elastic += elastic_energy(hysteretic_k(p, d2, d2_prev), -gap);
     }
     if (cohesion && gap < gap_cutoff)
       d.potential_vdw += vdw::applied_potential(gap, s.radius[i], s.radius[j], p.hamaker, p.h_min);

@@ -13,13 +13,16 @@ void validate(const EngineSettings& e) {
   if (!e.exact_pairs) {
     if (!(e.gap_cutoff > 0.0)) throw ConfigError("engine.cutoff_gap", std::to_string(e.gap_cutoff), "must be > 0");
     if (!(e.skin > 0.0) || !std::isfinite(e.skin)) throw ConfigError("engine.skin", std::to_string(e.skin), "must be > 0");
+    if (!(e.near_gap > 0.0)) throw ConfigError("engine.far_gap", std::to_string(e.near_gap), "must be > 0");
+    if (e.near_gap < e.gap_cutoff && !(e.far_refresh > 0.0 && std::isfinite(e.far_refresh)))
+      throw ConfigError("engine.far_refresh", std::to_string(e.far_refresh), "must be > 0");
   }
 }
 
 namespace {
 std::variant<AllPairs, VerletList> make_source(const EngineSettings& e) {
   if (e.exact_pairs) return AllPairs{};
-  return VerletList(e.gap_cutoff, e.skin);
+  return VerletList(e.gap_cutoff, e.skin, e.near_gap);
 }
 }  // namespace
 
@@ -39,9 +42,26 @@ void Engine::forces() {
   std::visit(
       [&](auto& src) {
         src.update(s_);
-        last_ = pair_forces_.compute(s_, cfg_.contact, effective_cutoff(), src);
+        last_ = pair_forces_.compute(s_, cfg_.contact, effective_cutoff(), src, far_due(src, true) || !src.has_far());
       },
       source_);
+}
+
+template <class Source>
+bool Engine::far_due(const Source& src, bool rebuilt) {
+  if (!src.has_far()) return false;
+  bool due = rebuilt || pos_at_far_.size() != s_.size();
+  if (!due) {
+    const double lim2 = cfg_.far_refresh * cfg_.far_refresh;
+    const Vec3* x = s_.pos.data();
+    const Vec3* x0 = pos_at_far_.data();
+    for (std::size_t i = 0; i < s_.size() && !due; ++i) due = norm2(x[i] - x0[i]) > lim2;
+  }
+  if (due) {
+    pos_at_far_ = s_.pos;
+    ++far_refreshes_;
+  }
+  return due;
 }
 
 std::uint64_t Engine::list_builds() const {
@@ -86,8 +106,8 @@ std::uint64_t Engine::run_with(Source& src, std::uint64_t n, std::uint64_t every
       xp[i] = x[i];
       x[i] += v[i] * dt;
     }
-    src.update(s_);
-    last_ = pair_forces_.compute(s_, cfg_.contact, cutoff, src);
+    const bool rebuilt = src.update(s_);
+    last_ = pair_forces_.compute(s_, cfg_.contact, cutoff, src, far_due(src, rebuilt));
     kick();
     ++done;
     ++steps_;

@@ -9,6 +9,7 @@
 // reference rule gives 1/600 of it with c = 0.01).
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <variant>
 
 #include "diagnostics/energy.hpp"
@@ -25,6 +26,12 @@ struct EngineSettings {
   bool exact_pairs = false;  // true: all pairs, no cutoff (validation reference)
   double gap_cutoff = 0.0;   // surface gap beyond which vdW is neglected [cm] (cutoff path)
   double skin = 0.0;         // Verlet skin [cm] (cutoff path)
+  // Far pairs (gap >= near_gap + skin at the list build) get their vdW force
+  // recomputed only when some sphere has moved more than far_refresh since
+  // the last refresh (and at every list build); near_gap >= gap_cutoff: all
+  // pairs every step. (cutoff path)
+  double near_gap = std::numeric_limits<double>::infinity();  // [cm]
+  double far_refresh = 0.0;                                   // [cm]
   double dt = 0.0;           // [s]
 };
 
@@ -52,16 +59,21 @@ class Engine {
   std::uint64_t contact_signature() const { return last_.signature; }
   double effective_cutoff() const { return cfg_.exact_pairs ? no_cutoff : cfg_.gap_cutoff; }
   std::uint64_t list_builds() const;
+  std::uint64_t far_refreshes() const { return far_refreshes_; }
 
  private:
   template <class Source>
   std::uint64_t run_with(Source& src, std::uint64_t n, std::uint64_t every, const StopCheck& stop);
   void forces();
+  template <class Source>
+  bool far_due(const Source& src, bool rebuilt);
 
   SphereStore& s_;
   EngineSettings cfg_;
   std::variant<AllPairs, VerletList> source_;
   PairForces pair_forces_;
+  std::vector<Vec3> pos_at_far_;  // positions at the last far-force refresh
+  std::uint64_t far_refreshes_ = 0;
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   PairForceResult last_;

@@ -1,6 +1,7 @@
 #include "integrator/engine_config.hpp"
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "core/error.hpp"
@@ -21,6 +22,8 @@ void validate(const EngineConfig& e) {
   if (e.c > 0.2) throw ConfigError("engine.c", std::to_string(e.c), "must be <= 0.2 (a contact needs many steps)");
   positive("engine.cutoff_gap", e.cutoff_gap);
   positive("engine.skin", e.skin);
+  positive("engine.far_gap", e.far_gap);
+  positive("engine.far_refresh", e.far_refresh);
 }
 
 double reference_radius(const SphereStore& spheres) {
@@ -38,6 +41,8 @@ EngineSettings resolve(const EngineConfig& e, const SphereStore& spheres, double
   const double r_ref = reference_radius(spheres);
   s.gap_cutoff = e.cutoff_gap * r_ref;
   s.skin = e.skin * r_ref;
+  s.near_gap = e.far_gap >= e.cutoff_gap ? std::numeric_limits<double>::infinity() : e.far_gap * r_ref;
+  s.far_refresh = e.far_refresh * r_ref;
   s.dt = reference_time_step(e.c, s.contact, e.stiffness.dmax, spheres.min_radius(), r_max, spheres.min_mass());
   return s;
 }

@@ -15,6 +15,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <vector>
 
 #include "physics/contact_params.hpp"
@@ -75,11 +76,18 @@ inline void noncontact_row(std::size_t m, const double* __restrict gx, const dou
 
 class PairForces {
  public:
+  // refresh_far: recompute the far pairs' forces (sources with a near/far
+  // split); otherwise the far forces of the last refresh are reused. The first
+  // call always computes them.
   template <class PairSource>
-  PairForceResult compute(SphereStore& s, const ContactParams& p, double gap_cutoff, const PairSource& source);
+  PairForceResult compute(SphereStore& s, const ContactParams& p, double gap_cutoff, const PairSource& source,
+                          bool refresh_far = true);
 
  private:
   void pack(const SphereStore& s, std::size_t longest_row);
+  template <bool Contacts>
+  void row(std::uint32_t i, std::span<const std::uint32_t> partners, SphereStore& s, const ContactParams& p,
+           double gap_cutoff, Vec3* force, PairForceResult& res);
   struct Packed {
     double x, y, z, r;
   };
@@ -87,6 +95,7 @@ class PairForces {
   std::vector<double> gx_, gy_, gz_, gr_;         // partners of the current row, gathered
   std::vector<double> fx_, fy_, fz_;              // per partner of the current row
   std::vector<double> touch_;                     // 1 where the pair overlaps
+  std::vector<Vec3> far_force_;                   // forces of the far pairs at their last refresh
 };
 
 // Convenience for one-off evaluations (tests, studies).
@@ -110,20 +119,13 @@ inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
   }
 }
 
-template <class PairSource>
-PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, double gap_cutoff,
-                                    const PairSource& source) {
-  const std::size_t n = s.size();
-  for (std::size_t i = 0; i < n; ++i) {
-    s.force[i] = {};
-    s.torque[i] = {};
-  }
-  PairForceResult res;
-  if (n < 2) return res;
-  pack(s, source.longest_row());
-  // Without cohesion only contacts matter: a zero Hamaker constant zeroes pass 1's force.
-  const double a64 = (p.cohesion ? p.hamaker : 0.0) * (64.0 / 6.0);
-  const double h_min = p.h_min;
+// One row: the partners j of sphere i; forces summed into `force`, in partner
+// order. Contacts = false for far rows, which cannot hold a contact.
+template <bool Contacts>
+void PairForces::row(std::uint32_t i, std::span<const std::uint32_t> partners, SphereStore& s, const ContactParams& p,
+                     double gap_cutoff, Vec3* force, PairForceResult& res) {
+  const std::uint32_t* __restrict js = partners.data();
+  const std::size_t m = partners.size();
   const Packed* __restrict packed = packed_.data();
   double* __restrict gx = gx_.data();
   double* __restrict gy = gy_.data();
@@ -133,41 +135,36 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
   double* __restrict fy = fy_.data();
   double* __restrict fz = fz_.data();
   double* __restrict touch = touch_.data();
-  Vec3* force = s.force.data();
-  Vec3* torque = s.torque.data();
-
-  const std::uint32_t rows = source.rows();
-  for (std::uint32_t i = 0; i < rows; ++i) {
-    const auto row = source.row(i);
-    const std::uint32_t* __restrict js = row.data();
-    const std::size_t m = row.size();
-    const Packed pi = packed[i];
-    const double xi = pi.x, yi = pi.y, zi = pi.z, ri = pi.r, ri3 = ri * ri * ri;
-    // pass 0: gather the partners into contiguous arrays (the vectoriser
-    // will not emit gathers on every target)
-    for (std::size_t k = 0; k < m; ++k) {
-      const Packed q = packed[js[k]];
-      gx[k] = q.x;
-      gy[k] = q.y;
-      gz[k] = q.z;
-      gr[k] = q.r;
-    }
-    // pass 1: branch-free, vectorisable
-    detail::noncontact_row(m, gx, gy, gz, gr, xi, yi, zi, ri, ri3, gap_cutoff, h_min, a64, fx, fy, fz, touch);
-    // pass 2: accumulate in partner order; the full kernel for the few contacts
-    Vec3 fi{};
-    for (std::size_t k = 0; k < m; ++k) {
-      const std::uint32_t j = js[k];
-      const Vec3 f{fx[k], fy[k], fz[k]};
-      fi += f;
-      force[j] -= f;
+  // Without cohesion only contacts matter: a zero Hamaker constant zeroes pass 1's force.
+  const double a64 = (p.cohesion ? p.hamaker : 0.0) * (64.0 / 6.0);
+  const Packed pi = packed[i];
+  const double xi = pi.x, yi = pi.y, zi = pi.z, ri = pi.r, ri3 = ri * ri * ri;
+  // pass 0: gather the partners into contiguous arrays (the vectoriser
+  // will not emit gathers on every target, and measured slower with them)
+  for (std::size_t k = 0; k < m; ++k) {
+    const Packed q = packed[js[k]];
+    gx[k] = q.x;
+    gy[k] = q.y;
+    gz[k] = q.z;
+    gr[k] = q.r;
+  }
+  // pass 1: branch-free, vectorisable
+  detail::noncontact_row(m, gx, gy, gz, gr, xi, yi, zi, ri, ri3, gap_cutoff, p.h_min, a64, fx, fy, fz, touch);
+  // pass 2: accumulate in partner order; the full kernel for the few contacts
+  Vec3 fi{};
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::uint32_t j = js[k];
+    const Vec3 f{fx[k], fy[k], fz[k]};
+    fi += f;
+    force[j] -= f;
+    if constexpr (Contacts) {
       if (touch[k] == 0.0) continue;
       const Vec3 dx = s.pos[j] - s.pos[i];
-      const double d = norm(dx);
       ContactInput in;
-      in.n = dx / d;
-      in.d = d;
-      in.d_prev = norm(s.pos_prev[j] - s.pos_prev[i]);
+      in.d2 = norm2(dx);
+      in.d = std::sqrt(in.d2);
+      in.n = dx * (1.0 / in.d);
+      in.d2_prev = norm2(s.pos_prev[j] - s.pos_prev[i]);
       in.ri = ri;
       in.rj = gr[k];
       in.vi = s.vel[i];
@@ -177,13 +174,34 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
       const ContactOutput out = paper_contact(p, in);
       fi += out.force_i;
       force[j] -= out.force_i;
-      torque[i] += out.torque_i;
-      torque[j] += out.torque_j;
+      s.torque[i] += out.torque_i;
+      s.torque[j] += out.torque_j;
       ++res.contacts;
       res.signature += contact_hash(i, j);
     }
-    force[i] += fi;
   }
+  force[i] += fi;
+}
+
+template <class PairSource>
+PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, double gap_cutoff,
+                                    const PairSource& source, bool refresh_far) {
+  const std::size_t n = s.size();
+  PairForceResult res;
+  pack(s, source.longest_row());
+  const std::uint32_t rows = n < 2 ? 0 : source.rows();
+  if (source.has_far()) {
+    if (refresh_far || far_force_.size() != n) {
+      far_force_.assign(n, Vec3{});
+      for (std::uint32_t i = 0; i < rows; ++i)
+        row<false>(i, source.far_row(i), s, p, gap_cutoff, far_force_.data(), res);
+    }
+    s.force = far_force_;
+  } else {
+    for (auto& f : s.force) f = {};
+  }
+  for (auto& t : s.torque) t = {};
+  for (std::uint32_t i = 0; i < rows; ++i) row<true>(i, source.row(i), s, p, gap_cutoff, s.force.data(), res);
   return res;
 }
 

@@ -27,6 +27,8 @@ EngineConfig read_engine_config(Config& cfg) {
     throw ConfigError("engine.pair_search", "\"" + search + "\"", "allowed: \"cutoff\", \"exact\"");
   e.cutoff_gap = cfg.number("engine.cutoff_gap", e.cutoff_gap);
   e.skin = cfg.number("engine.skin", e.skin);
+  e.far_gap = cfg.number("engine.far_gap", e.far_gap);
+  e.far_refresh = cfg.number("engine.far_refresh", e.far_refresh);
   validate(e);
   return e;
 }

@@ -24,6 +24,8 @@ class AllPairs {
   std::span<const std::uint32_t> row(std::uint32_t i) const {
     return {iota_.data() + i + 1, iota_.size() - i - 1};
   }
+  std::span<const std::uint32_t> far_row(std::uint32_t) const { return {}; }
+  bool has_far() const { return false; }
   std::uint32_t rows() const { return static_cast<std::uint32_t>(iota_.size()); }
   std::size_t longest_row() const { return iota_.empty() ? 0 : iota_.size() - 1; }
   template <class F>

@@ -34,6 +34,8 @@ void VerletList::build(const SphereStore& s) {
   pos_at_build_ = s.pos;
   start_.assign(n + 1, 0);
   partner_.clear();
+  far_start_.assign(n + 1, 0);
+  far_partner_.clear();
   longest_ = 0;
   if (n < 2) return;
 
@@ -86,8 +88,13 @@ void VerletList::build(const SphereStore& s) {
     }
     std::sort(mine.begin(), mine.end());
     longest_ = std::max(longest_, mine.size());
-    partner_.insert(partner_.end(), mine.begin(), mine.end());
+    for (const std::uint32_t j : mine) {
+      const double near = s.radius[i] + s.radius[j] + near_gap_ + skin_;
+      if (norm2(s.pos[j] - s.pos[i]) < near * near) partner_.push_back(j);
+      else far_partner_.push_back(j);
+    }
     start_[i + 1] = static_cast<std::uint32_t>(partner_.size());
+    far_start_[i + 1] = static_cast<std::uint32_t>(far_partner_.size());
   }
 }
 

@@ -4,7 +4,8 @@
 //
 // For a pair i, j with centre distance d, overlap delta = ri + rj - d and unit
 // normal n from i to j, while delta > 0:
-//   elastic   F_el = k delta / 2, k = k_in if d < d_prev (approaching), else k_out;
+//   elastic   F_el = k delta / 2, k = k_in if d < d_prev (approaching), else k_out
+//             (compared as squared distances, which needs no square root);
 //             pushes i along -n.
 //   cohesion  F_vdw(h_min) along +n on i (see van_der_waals.hpp).
 //   sliding   kinetic Coulomb friction mu_s F_el along +v_t/|v_t| on i, where
@@ -14,7 +15,7 @@
 //             uses r_ai for both spheres, which is wrong for unequal radii.)
 //   rolling   torque-only F_r = -mu_r F_el unit((wi - wj) x r_ai):
 //             tau_i = r_ai x (F_s + F_r), tau_j = r_aj x (-F_s + F_r).
-// The history is the previous centre distance d_prev, passed in by the caller
+// The history is the previous centre distance (squared), passed in by the caller
 // (dustagg derives it from the previous step's positions, so no per-pair store
 // is needed and the neighbour list can be rebuilt at any time).
 // Validity: needs dt << contact period so that d_prev tracks the loading branch.
@@ -27,7 +28,8 @@ namespace dustagg {
 struct ContactInput {
   Vec3 n;            // unit normal from i to j
   double d;          // centre distance [cm]
-  double d_prev;     // centre distance at the previous step [cm]
+  double d2;         // d^2 as computed from the positions [cm^2]
+  double d2_prev;    // squared centre distance at the previous step [cm^2]
   double ri, rj;     // radii [cm]
   Vec3 vi, vj;       // velocities [cm/s]
   Vec3 wi, wj;       // angular velocities [rad/s]
@@ -42,8 +44,8 @@ struct ContactOutput {
 };
 
 // Spring constant of the hysteretic spring for this step.
-inline double hysteretic_k(const ContactParams& p, double d, double d_prev) {
-  return d < d_prev ? p.k_in : p.k_out();
+inline double hysteretic_k(const ContactParams& p, double d2, double d2_prev) {
+  return d2 < d2_prev ? p.k_in : p.k_out();
 }
 
 // Full contact interaction for an overlapping pair (delta > 0), cohesion included.
@@ -51,7 +53,7 @@ inline ContactOutput paper_contact(const ContactParams& p, const ContactInput& i
   ContactOutput out{};
   const double s = in.ri + in.rj;
   const double delta = s - in.d;
-  out.k = hysteretic_k(p, in.d, in.d_prev);
+  out.k = hysteretic_k(p, in.d2, in.d2_prev);
   out.f_elastic = 0.5 * out.k * delta;
   const double f_vdw = p.cohesion ? vdw::force(p.h_min, in.ri, in.rj, p.hamaker) : 0.0;
   out.force_i = (f_vdw - out.f_elastic) * in.n;

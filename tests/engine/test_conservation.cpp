@@ -40,12 +40,25 @@ TEST(Conservation, MomentumAndAngularMomentumWithAllForces) {
     p_scale += s.mass[i] * norm(s.vel[i]);
     l_scale += s.mass[i] * norm(cross(s.pos[i], s.vel[i])) + s.inertia[i] * norm(s.omega[i]);
   }
-  Engine e(s, resolve(EngineConfig{}, s, 6.1));
+  // every pair every step (no far-force hold, which is checked below)
+  EngineConfig exact_far;
+  exact_far.far_gap = exact_far.cutoff_gap;
+  SphereStore held = s;
+  Engine e(s, resolve(exact_far, s, 6.1));
   const std::uint64_t steps = 20000;
   e.run(steps);
   EXPECT_GT(e.contacts(), 0u);
   EXPECT_LT(norm(s.momentum() - p0), 4.0 * steps * 2.2e-16 * p_scale);
   EXPECT_LT(norm(s.angular_momentum({}) - l0), 4.0 * steps * 2.2e-16 * l_scale);
+  // With the default far-force hold the far forces are stale by up to
+  // far_refresh of motion: still equal and opposite (momentum to roundoff), but
+  // no longer exactly central, so angular momentum drifts by a tiny amount
+  // (measured 1.1e-8 of the scale over these 2e4 steps).
+  Engine h(held, resolve(EngineConfig{}, held, 6.1));
+  h.run(steps);
+  EXPECT_GT(h.far_refreshes(), 1u);
+  EXPECT_LT(norm(held.momentum() - p0), 4.0 * steps * 2.2e-16 * p_scale);
+  EXPECT_LT(norm(held.angular_momentum({}) - l0), 1e-7 * l_scale);
 }
 
 // The diagnostics' potential is the one whose gradient the engine applies:

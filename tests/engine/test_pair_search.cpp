@@ -68,13 +68,16 @@ TEST(PairSearch, DefaultCutoffErrorIsBelowTheDocumentedBound) {
 }
 
 // Forces never depend on when the list was rebuilt: two runs with different
-// skins (so different rebuild times) are identical bit for bit.
+// skins (so different rebuild times) are identical bit for bit. (This holds
+// with every pair computed every step; the far-force hold makes the near/far
+// split, and so forces at the 1e-5 F_vdw level, depend on the build times.)
 TEST(PairSearch, TrajectoryDoesNotDependOnTheSkin) {
   SphereStore a = aggregate(1, 60);
   Rng rng({11});
   for (auto& v : a.vel) v = {rng.normal() * 30, rng.normal() * 30, rng.normal() * 30};
   SphereStore b = a;
   EngineConfig cfg;
+  cfg.far_gap = cfg.cutoff_gap;
   EngineSettings sa = resolve(cfg, a, 6.1);
   EngineSettings sb = sa;
   sa.skin = 0.05e-5;
@@ -87,6 +90,47 @@ TEST(PairSearch, TrajectoryDoesNotDependOnTheSkin) {
     ASSERT_EQ(a.pos[i], b.pos[i]) << i;
     ASSERT_EQ(a.vel[i], b.vel[i]) << i;
     ASSERT_EQ(a.omega[i], b.omega[i]) << i;
+  }
+}
+
+// The engine's forces with the default cutoff and far-force hold, after many
+// steps of motion, are within the documented bounds of the exact all-pairs
+// forces: cutoff error < 1e-3 and hold error < 1e-4 of F_vdw(h_min; r0, r0)
+// (results/cutoff_study.md).
+TEST(PairSearch, HeldFarForcesStayWithinTheBound) {
+  // friction depends on the velocities, which the engine has kicked once more
+  // after its last force evaluation: compare without it
+  ContactParams p;
+  p.sliding = p.rolling = false;
+  const double f0 = vdw::force(p.h_min, 1e-5, 1e-5, p.hamaker);
+  for (int kind : {0, 1}) {
+    SphereStore s = aggregate(kind, 300);
+    Rng rng({13});
+    for (auto& v : s.vel) v = {rng.normal() * 3, rng.normal() * 3, rng.normal() * 3};
+    EngineConfig cfg;
+    cfg.contact = p;
+    const EngineSettings es = resolve(cfg, s, 6.1);
+    Engine e(s, es);
+    e.run(3000);
+    ASSERT_GT(e.far_refreshes(), 2u);
+    const std::vector<Vec3> engine_force = s.force;
+    // the same configuration with every pair fresh, same cutoff / exact
+    SphereStore fresh = s;
+    VerletList all_near(es.gap_cutoff, es.skin);
+    all_near.build(fresh);
+    compute_pair_forces(fresh, es.contact, es.gap_cutoff, all_near);
+    SphereStore exact = s;
+    AllPairs all;
+    all.update(exact);
+    compute_pair_forces(exact, es.contact, no_cutoff, all);
+    double hold = 0.0, total = 0.0;
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      hold = std::max(hold, norm(engine_force[i] - fresh.force[i]) / f0);
+      total = std::max(total, norm(engine_force[i] - exact.force[i]) / f0);
+    }
+    EXPECT_LT(hold, 1e-4) << "kind " << kind;
+    EXPECT_GT(hold, 0.0) << "kind " << kind << ": the hold must have been used";
+    EXPECT_LT(total, 1e-3) << "kind " << kind;
   }
 }
 

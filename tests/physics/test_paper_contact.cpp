@@ -21,7 +21,8 @@ ContactInput head_on(double ri, double rj, double delta, double d_prev) {
   ContactInput in{};
   in.n = {1, 0, 0};
   in.d = ri + rj - delta;
-  in.d_prev = d_prev;
+  in.d2 = in.d * in.d;
+  in.d2_prev = d_prev * d_prev;
   in.ri = ri;
   in.rj = rj;
   return in;
@@ -37,10 +38,10 @@ TEST(PaperContact, HystereticSpringUsesKinOnApproachAndKoutOtherwise) {
   EXPECT_DOUBLE_EQ(out.k, p.k_in);
   // delta is recomputed from d = ri + rj - delta, so it carries roundoff ~1e-16 (ri+rj)/delta
   EXPECT_NEAR(out.force_i.x, -0.5 * p.k_in * delta, 1e-10 * p.k_in * delta);  // pushes i away from j
-  in.d_prev = in.d;  // staying
+  in.d2_prev = in.d2;  // staying
   out = paper_contact(p, in);
   EXPECT_DOUBLE_EQ(out.k, p.k_out());
-  in.d_prev = in.d - 1e-12;  // separating
+  in.d2_prev = (in.d - 1e-12) * (in.d - 1e-12);  // separating
   out = paper_contact(p, in);
   EXPECT_NEAR(out.force_i.x, -0.5 * p.k_out() * delta, 1e-10 * p.k_in * delta);
   EXPECT_DOUBLE_EQ(elastic_energy(p.k_in, delta), 0.25 * p.k_in * delta * delta);
@@ -103,7 +104,8 @@ TEST(PaperContact, SlidingFrictionConservesAngularMomentum) {
   ContactInput in{};
   in.n = nn;
   in.d = ri + rj - delta;
-  in.d_prev = 1.0;
+  in.d2 = in.d * in.d;
+  in.d2_prev = 1.0;
   in.ri = ri;
   in.rj = rj;
   in.vi = {0.1, 0.4, -0.2};
