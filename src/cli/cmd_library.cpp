@@ -2,6 +2,7 @@
 // section 5): K aggregates one monomer at a time, every stage kept.
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,10 +44,22 @@ void run(const LibraryArgs& a) {
   fs::create_directories(a.dir);
   nlohmann::ordered_json meta;
   meta["program"] = "dustagg";
-  meta["count"] = a.count;
+  meta["count"] = a.count;  // of the last run on this directory
   meta["size"] = a.size;
   meta["config"] = to_json(cfg.resolved());
-  io::write_file_atomically((fs::path(a.dir) / "library.json").string(), meta.dump(2) + "\n");
+  // A library holds aggregates of one configuration only: an existing one is
+  // continued (more aggregates, or those an interrupted run did not finish)
+  // only with the same size and configuration.
+  const std::string meta_path = (fs::path(a.dir) / "library.json").string();
+  if (fs::exists(meta_path)) {
+    std::ifstream in(meta_path);
+    nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+    if (old.is_discarded() || old.value("size", -1L) != a.size || old["config"] != nlohmann::json(meta["config"]))
+      throw ConfigError("library", "\"" + a.dir + "\"",
+                        "holds aggregates made with another size or configuration (" + meta_path +
+                            "); use another directory");
+  }
+  io::write_file_atomically(meta_path, meta.dump(2) + "\n");
 
   const std::uint64_t base_seed = g.plan.seed;
   for (long k = 0; k < a.count; ++k) {

@@ -56,6 +56,14 @@ std::optional<GrowthState> load_checkpoint(const std::string& partial, const Gro
   st.aggregate = io::read_aggregate_state(partial, density);
   st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
   for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
+  // state and metadata must be of the same stage (a crash between their two
+  // atomic writes leaves them apart)
+  const auto m = j.at("config").at("growth").at("M").get<std::size_t>();
+  if (st.aggregate.size() != st.projectiles_used * m || st.records.size() + 1 != st.projectiles_used)
+    throw ConfigError("--resume", "\"" + partial + "\"",
+                      "the checkpoint's state (" + std::to_string(st.aggregate.size()) +
+                          " spheres) and metadata (" + std::to_string(st.projectiles_used) +
+                          " projectiles) disagree: it was torn by a crash; remove it and start again");
   return st;
 }
 

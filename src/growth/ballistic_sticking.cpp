@@ -39,7 +39,7 @@ namespace dustagg {
 
 StickResult stick_projectile(const std::vector<Vec3>& target_pos, const std::vector<double>& target_r,
                              const std::vector<Vec3>& proj_rel, const std::vector<double>& proj_r, Rng& rng,
-                             std::uint32_t max_redraws) {
+                             double start_gap, std::uint32_t max_redraws) {
   // target centre of mass (volume-weighted = mass-weighted for one density) and radius R_t
   Vec3 cm{};
   double vol = 0.0;
@@ -59,15 +59,27 @@ StickResult stick_projectile(const std::vector<Vec3>& target_pos, const std::vec
   const double back = 2.0 * (reach + proj_reach);
 
   StickResult res;
+  res.target_radius = r_t;
   std::vector<Vec3> start(proj_rel.size());
+  std::vector<double> inflated(proj_r.size());
+  for (std::size_t k = 0; k < proj_r.size(); ++k) inflated[k] = proj_r[k] + start_gap;
+  const double back_gap = back + 2.0 * start_gap;
   for (;;) {
     const Aim aim = random_aim(rng, r_t);
-    const Vec3 origin = cm + aim.offset - back * aim.direction;
+    const Vec3 origin = cm + aim.offset - back_gap * aim.direction;
     for (std::size_t k = 0; k < proj_rel.size(); ++k) start[k] = origin + proj_rel[k];
     const auto t = first_touch(target_pos, target_r, start, proj_r, aim.direction);
     if (t) {
+      // spheres grown by start_gap touch first where the true gap is start_gap
+      const double t0 = start_gap > 0.0 ? first_touch(target_pos, target_r, start, inflated, aim.direction).value_or(*t) : *t;
       res.positions.resize(start.size());
-      for (std::size_t k = 0; k < start.size(); ++k) res.positions[k] = start[k] + *t * aim.direction;
+      res.start.resize(start.size());
+      for (std::size_t k = 0; k < start.size(); ++k) {
+        res.positions[k] = start[k] + *t * aim.direction;
+        res.start[k] = start[k] + t0 * aim.direction;
+      }
+      res.direction = aim.direction;
+      res.offset = norm(aim.offset);
       return res;
     }
     if (++res.misses > max_redraws)

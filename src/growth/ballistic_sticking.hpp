@@ -28,16 +28,22 @@ std::optional<double> first_touch(const std::vector<Vec3>& target_pos, const std
 namespace dustagg {
 
 struct StickResult {
-  std::vector<Vec3> positions;  // the projectile's sphere centres where it stuck [cm]
+  std::vector<Vec3> positions;  // the projectile's sphere centres at first touch [cm]
+  std::vector<Vec3> start;      // the same, moved back on the line to a surface gap start_gap [cm]
+  Vec3 direction;               // of travel (unit)
+  double offset = 0.0;          // |offset| of the aim [cm]
+  double target_radius = 0.0;   // R_t [cm]
   std::uint32_t misses = 0;     // aims that missed and were redrawn
 };
 
 // Shoots a rigid projectile (sphere centres relative to its own centre of
 // mass, radii) at the target along a random aim (aim.hpp) and returns where
-// it sticks. Misses are redrawn, at most max_redraws times (then throws
-// RuntimeFailure).
+// it first touches, and where on the same line its smallest surface gap to
+// the target is start_gap (the start of a simulated collision; = positions
+// for start_gap 0). Misses (with the true radii) are redrawn, at most
+// max_redraws times (then throws RuntimeFailure).
 StickResult stick_projectile(const std::vector<Vec3>& target_pos, const std::vector<double>& target_r,
                              const std::vector<Vec3>& proj_rel, const std::vector<double>& proj_r, Rng& rng,
-                             std::uint32_t max_redraws = 100000);
+                             double start_gap = 0.0, std::uint32_t max_redraws = 100000);
 
 }  // namespace dustagg

@@ -37,49 +37,23 @@ double target_radius(const SphereStore& s) {
 
 namespace {
 
-struct Placement {
-  std::vector<Vec3> touch;  // projectile centres at first touch
-  Vec3 direction;
-  double offset = 0.0;
-  std::uint32_t misses = 0;
-};
-
-Placement aim_projectile(const SphereStore& target, const Projectile& proj, Rng& rng) {
-  const Vec3 cm = target.centre_of_mass();
-  const double r_t = target_radius(target);
-  double reach = 0.0, proj_reach = 0.0;
-  for (std::size_t i = 0; i < target.size(); ++i) reach = std::max(reach, norm(target.pos[i] - cm) + target.radius[i]);
-  for (std::size_t k = 0; k < proj.size(); ++k) proj_reach = std::max(proj_reach, norm(proj.pos[k]) + proj.radius[k]);
-  const double back = 2.0 * (reach + proj_reach);
-  Placement pl;
-  std::vector<Vec3> start(proj.size());
-  for (;;) {
-    const Aim aim = random_aim(rng, r_t);
-    const Vec3 origin = cm + aim.offset - back * aim.direction;
-    for (std::size_t k = 0; k < proj.size(); ++k) start[k] = origin + proj.pos[k];
-    const auto t = first_touch(target.pos, target.radius, start, proj.radius, aim.direction);
-    if (t) {
-      pl.touch.resize(start.size());
-      for (std::size_t k = 0; k < start.size(); ++k) pl.touch[k] = start[k] + *t * aim.direction;
-      pl.direction = aim.direction;
-      pl.offset = norm(aim.offset);
-      return pl;
-    }
-    if (++pl.misses > 1000000) throw RuntimeFailure("collision: a million aims in a row missed the target");
-  }
-}
-
 void recentre(SphereStore& s) { s.translate(s.centre_of_mass()); }
 
 }  // namespace
 
-std::uint32_t stick(SphereStore& target, const Projectile& proj, double density, std::uint64_t seed,
-                    std::uint32_t index) {
+CollisionRecord stick(SphereStore& target, const Projectile& proj, double density, std::uint64_t seed,
+                      std::uint32_t index) {
   Rng rng({seed, index, 0});
-  const Placement pl = aim_projectile(target, proj, rng);
-  for (std::size_t k = 0; k < proj.size(); ++k) target.add(pl.touch[k], proj.radius[k], density);
+  const StickResult pl = stick_projectile(target.pos, target.radius, proj.pos, proj.radius, rng);
+  for (std::size_t k = 0; k < proj.size(); ++k) target.add(pl.positions[k], proj.radius[k], density);
   recentre(target);
-  return pl.misses;
+  CollisionRecord rec;
+  rec.index = index;
+  rec.misses = pl.misses;
+  rec.offset = pl.offset;
+  rec.target_radius = pl.target_radius;
+  rec.settled = true;
+  return rec;
 }
 
 CollisionRecord collide(SphereStore& target, const Projectile& proj, const EngineConfig& engine,
@@ -95,20 +69,20 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
     Rng rng({seed, index, attempt});
     const double m_t = target.total_mass();
     const double v = maxwell_speed(rng, settings.temperature, m_p);
-    const Placement pl = aim_projectile(target, proj, rng);
-    rec.misses += pl.misses;
-    rec.speed = v;
-    rec.offset = pl.offset;
-    rec.target_radius = target_radius(target);
-
     double r_min = target.min_radius();
     for (double r : proj.radius) r_min = std::min(r_min, r);
     const double g0 = settings.initial_gap >= 0.0 ? settings.initial_gap : r_min;
+    const StickResult pl = stick_projectile(target.pos, target.radius, proj.pos, proj.radius, rng, g0);
+    rec.misses += pl.misses;
+    rec.speed = v;
+    rec.offset = pl.offset;
+    rec.target_radius = pl.target_radius;
+
     const Vec3 v_proj = pl.direction * (v * m_t / (m_t + m_p));
     const Vec3 v_targ = pl.direction * (-v * m_p / (m_t + m_p));
     for (auto& u : target.vel) u += v_targ;
     for (std::size_t k = 0; k < proj.size(); ++k)
-      target.add(pl.touch[k] - g0 * pl.direction, proj.radius[k], engine.density, proj.vel[k] + v_proj, proj.omega[k]);
+      target.add(pl.start[k], proj.radius[k], engine.density, proj.vel[k] + v_proj, proj.omega[k]);
 
     const EngineSettings es = resolve(engine, target, v);
     Engine e(target, es);
@@ -139,10 +113,12 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
     rec.contacts = e.contacts();
     rec.settled = settled;
     if (connected_components(target, settings.connect_factor) == 1) break;
-    if (static_cast<int>(attempt) >= settings.max_retries)
+    if (static_cast<int>(attempt) >= settings.max_retries) {
+      target = before;  // leave the caller's aggregate as it was
       throw RuntimeFailure("collision " + std::to_string(index) + ": the aggregate was not one connected piece after " +
                            std::to_string(attempt + 1) + " attempts (collision.max_retries = " +
                            std::to_string(settings.max_retries) + ")");
+    }
     ++rec.retries;
   }
   recentre(target);

@@ -4,7 +4,8 @@
 // The projectile gets a Maxwell-Boltzmann speed for its mass at temperature T,
 // an isotropic direction and an offset uniform within +-R_t in both
 // perpendicular directions; aims whose straight path misses are redrawn
-// (counted). It is placed on its line a distance g0 before first touch. The
+// (counted). It is placed on its line where its smallest surface gap to the
+// target is g0 (ballistic_sticking.hpp). The
 // relative velocity is added, in the zero-momentum frame of the pair, to the
 // velocities both already carry. The run then goes on until the system has
 // settled -- no contact made or broken, and internal kinetic energy (kinetic
@@ -47,8 +48,8 @@ struct CollisionRecord {
   double speed = 0.0;             // relative speed [cm/s]
   double offset = 0.0;            // |offset| of the aim [cm]
   double target_radius = 0.0;     // R_t [cm]
-  double simulated_time = 0.0;    // [s]
-  std::uint64_t steps = 0;
+  double simulated_time = 0.0;    // [s], of the successful attempt
+  std::uint64_t steps = 0;        // all attempts
   std::uint32_t retries = 0;      // failed attempts before success
   std::uint32_t misses = 0;       // redrawn aims, all attempts
   std::uint32_t contacts = 0;     // overlapping pairs at the end
@@ -66,9 +67,9 @@ CollisionRecord collide(SphereStore& target, const Projectile& projectile, const
                         const CollisionProgress& progress = {});
 
 // Places a projectile for sequential sticking: it sticks where it first
-// touches, at rest. Returns misses.
-std::uint32_t stick(SphereStore& target, const Projectile& projectile, double density, std::uint64_t seed,
-                    std::uint32_t index);
+// touches, at rest. The record holds index, offset, R_t and misses.
+CollisionRecord stick(SphereStore& target, const Projectile& projectile, double density, std::uint64_t seed,
+                      std::uint32_t index);
 
 // Target radius R_t: the largest distance from the centre of mass to a sphere centre [cm].
 double target_radius(const SphereStore& s);

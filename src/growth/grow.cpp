@@ -55,10 +55,20 @@ GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const Colli
   GrowthState st;
   if (resume) {
     st = std::move(*resume);
+    // a checkpoint torn by a crash, or from another plan, must not be continued
+    if (st.projectiles_used < 1 || st.projectiles_used > plan.C ||
+        st.aggregate.size() != static_cast<std::size_t>(st.projectiles_used) * plan.M ||
+        st.records.size() != st.projectiles_used - 1)
+      throw ConfigError("--resume", std::to_string(st.aggregate.size()) + " spheres after " +
+                                        std::to_string(st.projectiles_used) + " projectiles",
+                        "the checkpoint is inconsistent with the plan (N = " + std::to_string(plan.N) +
+                            ", M = " + std::to_string(plan.M) + "); remove it and start again");
   } else {
     const Projectile first = draw_projectile(plan, 0);
+    const bool at_rest = plan.mode == GrowthMode::sticking;  // sticking has no dynamics: no velocities
     for (std::size_t k = 0; k < first.size(); ++k)
-      st.aggregate.add(first.pos[k], first.radius[k], engine.density, first.vel[k], first.omega[k]);
+      st.aggregate.add(first.pos[k], first.radius[k], engine.density, at_rest ? Vec3{} : first.vel[k],
+                       at_rest ? Vec3{} : first.omega[k]);
     st.aggregate.translate(st.aggregate.centre_of_mass());
     st.projectiles_used = 1;
     if (callbacks.on_stage) callbacks.on_stage(st);
@@ -67,11 +77,7 @@ GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const Colli
     const std::uint32_t p = st.projectiles_used;
     const Projectile proj = draw_projectile(plan, p);
     if (plan.mode == GrowthMode::sticking) {
-      CollisionRecord rec;
-      rec.index = p;
-      rec.misses = stick(st.aggregate, proj, engine.density, plan.seed, p);
-      rec.contacts = 0;
-      st.records.push_back(rec);
+      st.records.push_back(stick(st.aggregate, proj, engine.density, plan.seed, p));
     } else {
       st.records.push_back(collide(st.aggregate, proj, engine, collision, plan.seed, p, callbacks.on_progress));
     }

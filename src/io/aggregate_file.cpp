@@ -22,9 +22,10 @@ std::string format_aggregate(const SphereStore& s) {
 }
 
 void write_aggregate(const std::string& path, const SphereStore& s, const nlohmann::ordered_json& metadata) {
-  // metadata first: a file without its sidecar never looks complete
-  write_file_atomically(path + ".json", metadata.dump(2) + "\n");
+  // The state first, then its metadata: readers (and --resume) take the
+  // metadata as the word on what the state is, and check them against each other.
   write_file_atomically(path, format_aggregate(s));
+  write_file_atomically(path + ".json", metadata.dump(2) + "\n");
 }
 
 SphereStore read_aggregate_state(const std::string& path, double density) {

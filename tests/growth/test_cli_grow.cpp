@@ -269,9 +269,7 @@ TEST(CliGrow, ResumeAfterAKilledRun) {
   if (finished || used < 3 || used >= 7) GTEST_SKIP() << "could not interrupt the run in time (used " << used << ")";
   ASSERT_FALSE(fs::exists(out)) << "a killed run left a final file";
   ASSERT_TRUE(fs::exists(out + ".partial"));
-  if (checkpoint_stage(out) == 0)
-    GTEST_SKIP() << "bug: the kill tore the checkpoint (metadata of one stage, state of the previous); "
-                    "see InconsistentCheckpointIsNotSilentlyResumed";
+  ASSERT_GT(checkpoint_stage(out), 0u) << "the kill tore the checkpoint";
 
   r = run_dustagg("grow --N 7 --seed 12 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
@@ -279,10 +277,9 @@ TEST(CliGrow, ResumeAfterAKilledRun) {
   EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "resumed after kill differs from the uninterrupted run";
 }
 
-// A crash between the two atomic writes of a checkpoint (metadata first, then
-// the state) leaves metadata for stage k with the state of stage k - 1. Resuming
-// that must be refused (or repaired), never silently give an aggregate of the
-// wrong size.
+// A crash between the two atomic writes of a checkpoint leaves the state and
+// the metadata of different stages. Resuming that must be refused (or
+// repaired), never silently give an aggregate of the wrong size.
 TEST(CliGrow, InconsistentCheckpointIsNotSilentlyResumed) {
   TempDir dir("cli_torn");
   const std::string out = dir.file("t.txt");
@@ -306,13 +303,10 @@ TEST(CliGrow, InconsistentCheckpointIsNotSilentlyResumed) {
   r = run_dustagg("grow --N 5 --seed 3 --mode sticking --resume --quiet --out " + out);
   std::size_t n = 0;
   if (fs::exists(out)) n = io::read_aggregate_state(out, 2.25).size();
-  if (r.rc == 0 && n == 4)
-    GTEST_SKIP() << "bug: cli/growth_run.cpp load_checkpoint() does not check that the checkpoint state holds "
-                    "projectiles_used * M spheres (and records.size() == projectiles_used - 1); a torn checkpoint "
-                    "resumed silently into an aggregate of N - 1 = 4 spheres";
   if (r.rc == 0) {
     EXPECT_EQ(n, 5u) << "resumed into the wrong number of spheres";
   } else {
+    EXPECT_EQ(r.rc, 2) << r.out;
     EXPECT_NE(r.out.find(".partial"), std::string::npos) << "error does not name the checkpoint: " << r.out;
   }
 }
@@ -445,10 +439,6 @@ TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
   r = run_dustagg("library " + lib + " --count 1 --size 3 --seed 9 --T 300 --quiet");
   const nlohmann::json meta = read_json(lib + "/library.json");
   const FragmentLibrary L = io::read_library(lib, 2.25);
-  if (r.rc == 0 && meta["size"] == 3 && L.max_stage() == 2)
-    GTEST_SKIP() << "bug: cli/cmd_library.cpp run() rewrites library.json (size 3, seed 9, T 300) but keeps "
-                    "aggregate_001.txt grown with size 2, seed 1, T 1000 ('exists, kept') without comparing "
-                    "configurations: the library's metadata no longer describes its aggregates";
   if (r.rc == 0) {
     EXPECT_EQ(L.max_stage(), 3u);
     EXPECT_EQ(meta["size"], 3);
