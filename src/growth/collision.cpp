@@ -10,7 +10,9 @@
 #include "growth/connectivity.hpp"
 #include "growth/rigid_motion.hpp"
 #include "growth/thermal_speed.hpp"
+#include "growth/welding.hpp"
 #include "integrator/engine.hpp"
+#include "physics/van_der_waals.hpp"
 
 namespace dustagg {
 
@@ -42,10 +44,11 @@ void recentre(SphereStore& s) { s.translate(s.centre_of_mass()); }
 }  // namespace
 
 CollisionRecord stick(SphereStore& target, const Projectile& proj, double density, std::uint64_t seed,
-                      std::uint32_t index) {
+                      std::uint32_t index, bool weld) {
   Rng rng({seed, index, 0});
   const StickResult pl = stick_projectile(target.pos, target.radius, proj.pos, proj.radius, rng);
-  for (std::size_t k = 0; k < proj.size(); ++k) target.add(pl.positions[k], proj.radius[k], density);
+  const std::int32_t id = weld && proj.size() > 1 ? next_body_id(target) : -1;
+  for (std::size_t k = 0; k < proj.size(); ++k) target.add(pl.positions[k], proj.radius[k], density, {}, {}, id);
   recentre(target);
   CollisionRecord rec;
   rec.index = index;
@@ -58,9 +61,10 @@ CollisionRecord stick(SphereStore& target, const Projectile& proj, double densit
 
 CollisionRecord collide(SphereStore& target, const Projectile& proj, const EngineConfig& engine,
                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
-                        const CollisionProgress& progress) {
+                        const CollisionProgress& progress, bool weld) {
   validate(settings);
   const SphereStore before = target;
+  const std::int32_t proj_body = weld && proj.size() > 1 ? next_body_id(before) : -1;
   CollisionRecord rec;
   rec.index = index;
   const double m_p = proj.mass(engine.density);
@@ -82,12 +86,20 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
     const Vec3 v_targ = pl.direction * (-v * m_p / (m_t + m_p));
     for (auto& u : target.vel) u += v_targ;
     for (std::size_t k = 0; k < proj.size(); ++k)
-      target.add(pl.start[k], proj.radius[k], engine.density, proj.vel[k] + v_proj, proj.omega[k]);
+      target.add(pl.start[k], proj.radius[k], engine.density, proj.vel[k] + v_proj, proj.omega[k], proj_body);
 
+    rigid::BodyStore bodies = rebuild_bodies(target);  // from the body ids alone (see collision.hpp)
     const EngineSettings es = resolve(engine, target, v);
-    Engine e(target, es);
+    Engine e(target, es, &bodies);
+    // The energy to be dissipated is the collision energy plus what cohesion
+    // releases on contact (~ one contact's binding energy even for a slow
+    // projectile, which vdW accelerates): the threshold's scale is their sum.
     const double e_coll = 0.5 * (m_t * m_p / (m_t + m_p)) * v * v;
-    const double threshold = settings.settle_energy * e_coll;
+    const double r_ref = reference_radius(target);
+    const double e_bind = es.contact.cohesion
+                              ? std::abs(vdw::potential(es.contact.h_min, r_ref, r_ref, es.contact.hamaker))
+                              : 0.0;
+    const double threshold = settings.settle_energy * (e_coll + e_bind);
     const auto max_steps = static_cast<std::uint64_t>(std::ceil(settings.max_time / es.dt));
     const auto window_steps = static_cast<std::uint64_t>(std::ceil(settings.settle_window / es.dt));
     std::uint64_t calm_since = 0;

@@ -11,12 +11,28 @@
 // settled -- no contact made or broken, and internal kinetic energy (kinetic
 // energy of the sphere centres minus that of the centre-of-mass motion and of
 // the rigid rotation of the whole, rigid_motion.hpp) below settle_energy times
-// the collision energy 1/2 mu v^2, all
+// the energy to dissipate, 1/2 mu v^2 + the binding energy of one contact
+// |U_vdw(h_min)| of two spheres of radius r_ref = <r^3>^(1/3), all
 // the time over a window settle_window -- or until max_time (the paper's fixed
 // 5e-4 s); in fixed mode it always runs max_time. If the result is not one
 // connected piece the pre-collision state is restored and aim and speed are
 // redrawn, up to max_retries times. Finally the centre of mass is moved to the
 // origin (positions only).
+//
+// Welded fragments (weld = true, SPEC section 4): a projectile of more than
+// one sphere arrives as one rigid body, its spheres labelled with a new body
+// id (next_body_id(target), welding.hpp); a single monomer stays free. At
+// the start of every attempt the rigid bodies are rebuilt from the sphere
+// state alone (rebuild_bodies: one body per distinct SphereStore::body id >= 0,
+// members in index order, each taking its members' momentum and angular
+// momentum), so that the target's earlier welded projectiles stay rigid too;
+// the engine moves them (integrator/engine.hpp), and the members' final
+// positions, velocities and spins are left in the SphereStore with their body
+// ids unchanged. Nothing else about bodies is kept between collisions, so a
+// checkpoint (positions, velocities, spins, body ids) resumes exactly.
+// The settle criterion is unchanged: a rigid body's members move rigidly,
+// which adds nothing to the internal kinetic energy of the centres unless the
+// bodies move relative to each other.
 //
 // Random numbers: the attempt-th try of collision k draws from the stream
 // (seed, k, attempt), so any collision can be replayed alone.
@@ -34,7 +50,7 @@ struct CollisionSettings {
   bool fixed_duration = false;     // always run max_time (reference for the settle criterion)
   double max_time = 5e-4;          // [s] hard cap, the paper's fixed duration
   double settle_window = 2e-6;     // [s]
-  double settle_energy = 1e-6;     // internal KE threshold, fraction of 1/2 mu v^2 [-]
+  double settle_energy = 1e-6;     // internal KE threshold, fraction of 1/2 mu v^2 + |U_vdw(h_min; r_ref, r_ref)| [-]
   std::uint64_t check_every = 200; // steps between settle checks
   double initial_gap = -1.0;       // g0 [cm]; < 0: the smallest monomer radius present
   int max_retries = 10;
@@ -64,12 +80,14 @@ using CollisionProgress = std::function<void(double, std::uint64_t, std::uint32_
 // record. Throws RuntimeFailure after max_retries failed attempts.
 CollisionRecord collide(SphereStore& target, const Projectile& projectile, const EngineConfig& engine,
                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
-                        const CollisionProgress& progress = {});
+                        const CollisionProgress& progress = {}, bool weld = false);
 
 // Places a projectile for sequential sticking: it sticks where it first
-// touches, at rest. The record holds index, offset, R_t and misses.
+// touches, at rest. The record holds index, offset, R_t and misses. With
+// weld, a projectile of more than one sphere is labelled as one new body
+// (no dynamics, so only the ids change).
 CollisionRecord stick(SphereStore& target, const Projectile& projectile, double density, std::uint64_t seed,
-                      std::uint32_t index);
+                      std::uint32_t index, bool weld = false);
 
 // Target radius R_t: the largest distance from the centre of mass to a sphere centre [cm].
 double target_radius(const SphereStore& s);
