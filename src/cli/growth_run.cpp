@@ -34,6 +34,7 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
   j["M"] = g.plan.M;
   j["C"] = g.plan.C;
   j["mode"] = to_string(g.plan.mode);
+  j["weld"] = g.plan.weld;
   j["projectiles_used"] = st.projectiles_used;
   j["wall_time_s"] = wall;
   j["config"] = opt.config;

@@ -66,9 +66,10 @@ GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const Colli
   } else {
     const Projectile first = draw_projectile(plan, 0);
     const bool at_rest = plan.mode == GrowthMode::sticking;  // sticking has no dynamics: no velocities
+    const std::int32_t body = plan.weld && first.size() > 1 ? 0 : -1;  // the initial target is welded too
     for (std::size_t k = 0; k < first.size(); ++k)
       st.aggregate.add(first.pos[k], first.radius[k], engine.density, at_rest ? Vec3{} : first.vel[k],
-                       at_rest ? Vec3{} : first.omega[k]);
+                       at_rest ? Vec3{} : first.omega[k], body);
     st.aggregate.translate(st.aggregate.centre_of_mass());
     st.projectiles_used = 1;
     if (callbacks.on_stage) callbacks.on_stage(st);
@@ -77,9 +78,9 @@ GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const Colli
     const std::uint32_t p = st.projectiles_used;
     const Projectile proj = draw_projectile(plan, p);
     if (plan.mode == GrowthMode::sticking) {
-      st.records.push_back(stick(st.aggregate, proj, engine.density, plan.seed, p));
+      st.records.push_back(stick(st.aggregate, proj, engine.density, plan.seed, p, plan.weld));
     } else {
-      st.records.push_back(collide(st.aggregate, proj, engine, collision, plan.seed, p, callbacks.on_progress));
+      st.records.push_back(collide(st.aggregate, proj, engine, collision, plan.seed, p, callbacks.on_progress, plan.weld));
     }
     st.projectiles_used = p + 1;
     if (callbacks.on_stage) callbacks.on_stage(st);

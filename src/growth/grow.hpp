@@ -28,6 +28,9 @@ struct GrowthPlan {
   std::uint64_t seed = 1;
   MonomerRadii radii;
   const FragmentLibrary* library = nullptr;  // required when M > 1
+  // Fragments (M > 1) welded into one rigid body each on arrival, the initial
+  // target included (collision.hpp); monomers (M = 1) are free spheres either way.
+  bool weld = false;
 };
 
 // Resolves N, M, C (exactly one may be missing) and checks N = C M; throws

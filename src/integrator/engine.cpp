@@ -1,9 +1,11 @@
 #include "integrator/engine.hpp"
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.hpp"
+#include "rigid/rigid_integrator.hpp"
 
 namespace dustagg {
 
@@ -26,9 +28,16 @@ std::variant<AllPairs, VerletList> make_source(const EngineSettings& e) {
 }
 }  // namespace
 
-Engine::Engine(SphereStore& spheres, EngineSettings settings)
-    : s_(spheres), cfg_(settings), source_(make_source(settings)) {
+Engine::Engine(SphereStore& spheres, EngineSettings settings, rigid::BodyStore* bodies)
+    : s_(spheres), bodies_(bodies), cfg_(settings), source_(make_source(settings)) {
   validate(cfg_);
+  if (bodies_) {
+    if (s_.body.size() != s_.size()) throw std::invalid_argument("engine: SphereStore::body has the wrong size");
+    for (std::size_t j = 0; j < bodies_->size(); ++j)
+      for (const std::uint32_t i : bodies_->members(j))
+        if (i >= s_.size() || s_.body[i] < 0)
+          throw std::invalid_argument("engine: body member " + std::to_string(i) + " is not a welded sphere");
+  }
   reset_after_edit();
 }
 
@@ -36,6 +45,7 @@ void Engine::reset_after_edit() {
   s_.pos_prev = s_.pos;
   std::visit([](auto& src) { src.invalidate(); }, source_);
   forces();
+  if (has_bodies()) rigid::reduce_forces(*bodies_, s_);  // F, tau at t^n for the first half-kick
 }
 
 void Engine::forces() {
@@ -74,10 +84,13 @@ Diagnostics Engine::diagnostics() const {
 }
 
 std::uint64_t Engine::run(std::uint64_t n, std::uint64_t every, const StopCheck& stop) {
-  return std::visit([&](auto& src) { return run_with(src, n, every, stop); }, source_);
+  const bool bodies = has_bodies();
+  return std::visit(
+      [&](auto& src) { return bodies ? run_with<true>(src, n, every, stop) : run_with<false>(src, n, every, stop); },
+      source_);
 }
 
-template <class Source>
+template <bool Bodies, class Source>
 std::uint64_t Engine::run_with(Source& src, std::uint64_t n, std::uint64_t every, const StopCheck& stop) {
   const double dt = cfg_.dt;
   const double cutoff = effective_cutoff();
@@ -99,16 +112,46 @@ std::uint64_t Engine::run_with(Source& src, std::uint64_t n, std::uint64_t every
       w[i] += t[i] * half_inv_i[i];
     }
   };
+  // With bodies, the free spheres' loops run over the free ones only.
+  std::vector<std::uint32_t> free;
+  if constexpr (Bodies) {
+    for (std::size_t i = 0; i < ns; ++i)
+      if (s_.body[i] < 0) free.push_back(static_cast<std::uint32_t>(i));
+  }
+  auto kick_free = [&] {
+    for (const std::uint32_t i : free) {
+      v[i] += f[i] * half_inv_m[i];
+      w[i] += t[i] * half_inv_i[i];
+    }
+  };
   std::uint64_t done = 0;
   while (done < n) {
-    kick();
-    for (std::size_t i = 0; i < ns; ++i) {
-      xp[i] = x[i];
-      x[i] += v[i] * dt;
+    if constexpr (Bodies) {
+      kick_free();
+      rigid::half_kick(*bodies_, dt);
+      rigid::drift(*bodies_, dt);
+      rigid::update_members(*bodies_, s_, rigid::History::save);
+      for (const std::uint32_t i : free) {
+        xp[i] = x[i];
+        x[i] += v[i] * dt;
+      }
+    } else {
+      kick();
+      for (std::size_t i = 0; i < ns; ++i) {
+        xp[i] = x[i];
+        x[i] += v[i] * dt;
+      }
     }
     const bool rebuilt = src.update(s_);
     last_ = pair_forces_.compute(s_, cfg_.contact, cutoff, src, far_due(src, rebuilt));
-    kick();
+    if constexpr (Bodies) {
+      rigid::reduce_forces(*bodies_, s_);
+      kick_free();
+      rigid::half_kick(*bodies_, dt);
+      rigid::update_member_velocities(*bodies_, s_);
+    } else {
+      kick();
+    }
     ++done;
     ++steps_;
     time_ = static_cast<double>(steps_) * dt;

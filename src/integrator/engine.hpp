@@ -7,6 +7,19 @@
 // loop carries no runtime switch.
 // Validity: dt must be a small fraction of the contact period sqrt(m/k) (the
 // reference rule gives 1/600 of it with c = 0.01).
+//
+// Rigid bodies (welded fragments, SPEC section 4): an optional BodyStore whose
+// members are spheres of the same SphereStore (SphereStore::body[i] = the
+// body). Members are moved by rigid/rigid_integrator.hpp, in its documented
+// order, around the same force evaluation:
+//   free kick; body half_kick, drift, update_members(save); free drift;
+//   pair forces (intra-body pairs are not in the rows); reduce_forces;
+//   free kick; body half_kick; update_member_velocities.
+// Member positions, velocities and spins in the SphereStore are therefore
+// current after every step (the diagnostics' per-sphere kinetic energy, momentum and
+// angular momentum then equal the bodies' own, since I_b includes each
+// sphere's 0.4 m r^2). Whether bodies are present is decided once per run():
+// with none, the free-sphere loop is the same code as without a BodyStore.
 #include <cstdint>
 #include <functional>
 #include <limits>
@@ -17,6 +30,7 @@
 #include "neighbour/all_pairs.hpp"
 #include "neighbour/verlet_list.hpp"
 #include "physics/contact_params.hpp"
+#include "rigid/body_store.hpp"
 #include "state/sphere_store.hpp"
 
 namespace dustagg {
@@ -39,19 +53,26 @@ void validate(const EngineSettings& e);
 
 class Engine {
  public:
-  Engine(SphereStore& spheres, EngineSettings settings);
+  // bodies (optional, not owned, must outlive the engine): rigid bodies made
+  // of spheres of `spheres`, consistent with spheres.body (members' state as
+  // BodyStore::add / update_members leave it).
+  Engine(SphereStore& spheres, EngineSettings settings, rigid::BodyStore* bodies = nullptr);
 
   // Advances n steps. If `every` > 0, calls stop(engine) after each `every`
   // steps and returns early when it says true. Returns the steps taken.
   using StopCheck = std::function<bool(const Engine&)>;
   std::uint64_t run(std::uint64_t n, std::uint64_t every = 0, const StopCheck& stop = {});
 
-  // Call after changing positions, velocities or the sphere set from outside.
+  // Call after changing positions, velocities or the sphere set from outside
+  // (or the bodies: then change them through the BodyStore and call
+  // rigid::update_members first).
   void reset_after_edit();
 
   Diagnostics diagnostics() const;
   const SphereStore& spheres() const { return s_; }
   SphereStore& spheres() { return s_; }
+  const rigid::BodyStore* bodies() const { return bodies_; }
+  bool has_bodies() const { return bodies_ && bodies_->size() > 0; }
   const EngineSettings& settings() const { return cfg_; }
   double time() const { return time_; }
   std::uint64_t steps() const { return steps_; }
@@ -62,13 +83,14 @@ class Engine {
   std::uint64_t far_refreshes() const { return far_refreshes_; }
 
  private:
-  template <class Source>
+  template <bool Bodies, class Source>
   std::uint64_t run_with(Source& src, std::uint64_t n, std::uint64_t every, const StopCheck& stop);
   void forces();
   template <class Source>
   bool far_due(const Source& src, bool rebuilt);
 
   SphereStore& s_;
+  rigid::BodyStore* bodies_ = nullptr;
   EngineSettings cfg_;
   std::variant<AllPairs, VerletList> source_;
   PairForces pair_forces_;

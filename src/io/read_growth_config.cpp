@@ -36,8 +36,7 @@ GrowthConfig read_growth_config(Config& cfg) {
   else if (mode == "sticking") g.plan.mode = GrowthMode::sticking;
   else throw ConfigError("growth.mode", "\"" + mode + "\"", "allowed: \"collisions\", \"sticking\"");
   g.library_dir = cfg.string("growth.library", "");
-  if (cfg.boolean("growth.weld", false))
-    throw ConfigError("growth.weld", "true", "welded (rigid) fragments are not implemented yet; use weld = false");
+  g.plan.weld = cfg.boolean("growth.weld", false);  // M = 1: monomers stay free spheres (nothing to weld)
   if (g.plan.M > 1 && g.library_dir.empty())
     throw ConfigError("growth.library", "\"\"", "fragment projectiles (M > 1) need a library directory (dustagg library)");
 

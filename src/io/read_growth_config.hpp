@@ -4,7 +4,7 @@
 //   [growth]    N, M, C (exactly one may be left out; N = C M), T [K] = 1000,
 //               seed = 1, mode = "collisions" | "sticking", library = "" (a
 //               directory made by `dustagg library`; needed when M > 1),
-//               weld = false (welded fragments: not implemented yet)
+//               weld = false (true: each fragment, M > 1, one rigid body; monomers stay free)
 //   [monomer]   distribution = "lognormal" | "constant", r0 [cm] = 1e-5, sigma = 0.2
 //   [collision] duration = "settle" | "fixed", max_time [s] = 5e-4,
 //               settle_window [s] = 2e-6, settle_energy = 1e-6, check_every = 200,

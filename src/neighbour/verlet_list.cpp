@@ -66,9 +66,14 @@ void VerletList::build(const SphereStore& s) {
     for (std::uint32_t i = 0; i < n; ++i) bucket_items_[fill[sphere_bucket_[i]]++] = i;
   }
 
+  // Welded spheres (SphereStore::body >= 0) exert no forces on members of
+  // their own body, so such pairs never enter a row (the force loop then
+  // needs no test for them). Without bodies this is the same list as ever.
+  const std::int32_t* body = s.body.size() == n ? s.body.data() : nullptr;
   std::vector<std::uint32_t> mine;
   std::array<std::uint32_t, 27> buckets{};
   for (std::uint32_t i = 0; i < n; ++i) {
+    const std::int32_t bi = body ? body[i] : -1;
     int nb = 0;
     for (int dx = -1; dx <= 1; ++dx)
       for (int dy = -1; dy <= 1; ++dy)
@@ -81,7 +86,7 @@ void VerletList::build(const SphereStore& s) {
     for (auto b = buckets.begin(); b != end; ++b) {
       for (std::uint32_t k = bucket_start_[*b]; k < bucket_start_[*b + 1]; ++k) {
         const std::uint32_t j = bucket_items_[k];
-        if (j <= i) continue;
+        if (j <= i || (bi >= 0 && body[j] == bi)) continue;
         const double lim = s.radius[i] + s.radius[j] + reach;
         if (norm2(s.pos[j] - s.pos[i]) < lim * lim) mine.push_back(j);
       }

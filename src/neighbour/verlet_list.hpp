@@ -1,8 +1,9 @@
 #pragma once
 // Verlet half list (pairs i < j, each i's partners sorted by j) built in O(N)
 // with a spatial hash of cubic cells. A pair is listed when its surface gap is
-// below gap_cutoff + skin; the list stays valid until some sphere has moved more
-// than skin/2 since the build. The force loop applies the exact cutoff
+// below gap_cutoff + skin and the two spheres are not members of the same
+// rigid body (SphereStore::body[i] == body[j] >= 0); the list stays valid
+// until some sphere has moved more than skin/2 since the build. The force loop applies the exact cutoff
 // (gap < gap_cutoff) itself, so forces never depend on when the list was built.
 //
 // With a near gap g_near below the cutoff the list is split in two at each

@@ -325,7 +325,7 @@ TEST(CliGrow, BadConfigurationIsAClearError) {
       {"--N 10 --M 2 --C 3 --library " + dir.file("lib"), "growth.N"},
       {"--mode bogus", "growth.mode"},
       {"--set monomer.distribution=bogus", "monomer.distribution"},
-      {"--set growth.weld=true", "growth.weld"},
+      {"--set growth.weld=maybe", "growth.weld"},
       {"--N 10 --M 2", "growth.library"},
       {"--set collision.duration=forever", "collision.duration"},
   };

@@ -78,6 +78,9 @@ TEST(GrowthConfig, ValuesAreRead) {
   EXPECT_EQ(read("[growth]\nN = 12\nC = 4\nlibrary = \"x\"\n").plan.M, 3u);
   EXPECT_EQ(read("[growth]\nM = 2\nC = 4\nlibrary = \"x\"\n").plan.N, 8u);
   EXPECT_EQ(read("[growth]\nN = 7\n").plan.C, 7u);
+  // weld: off by default, read as given
+  EXPECT_FALSE(read("[growth]\nN = 7\n").plan.weld);
+  EXPECT_TRUE(read("[growth]\nN = 10\nM = 5\nlibrary = \"x\"\nweld = true\n").plan.weld);
 }
 
 TEST(GrowthConfig, BadValuesNameTheirKey) {
@@ -93,7 +96,6 @@ TEST(GrowthConfig, BadValuesNameTheirKey) {
   EXPECT_TRUE(fails_naming("[growth]\nN = 10\nM = 2\n", "growth.library"));
   EXPECT_TRUE(fails_naming("[growth]\nmode = \"bogus\"\n", "growth.mode", "bogus"));
   EXPECT_TRUE(fails_naming("[monomer]\ndistribution = \"bogus\"\n", "monomer.distribution", "bogus"));
-  EXPECT_TRUE(fails_naming("[growth]\nweld = true\n", "growth.weld", "not implemented"));
   EXPECT_TRUE(fails_naming("[growth]\nseed = -1\n", "growth.seed"));
   EXPECT_TRUE(fails_naming("[collision]\nduration = \"forever\"\n", "collision.duration"));
   EXPECT_TRUE(fails_naming("[collision]\nmax_time = 0\n", "collision.max_time"));
