@@ -130,7 +130,12 @@ TEST(WeldEngine, VerletListEqualsExplicitAllPairsWithBodies) {
 TEST(WeldEngine, WithoutBodiesTheEngineIsBitIdenticalToBefore) {
   const std::uint64_t golden[2] = {0xf1fc53bae8adfd6bULL, 0x9edfb96422dcceb1ULL};
   for (const bool exact : {false, true}) {
-    EngineConfig cfg;
+    EngineConfig cfg;  // the defaults of commit 9cc3ae3, pinned so that a change of defaults does not move the golden
+    cfg.c = 0.01;
+    cfg.cutoff_gap = 9.0;
+    cfg.skin = 0.5;
+    cfg.far_gap = 3.0;
+    cfg.far_refresh = 1e-3;
     cfg.exact_pairs = exact;
     SphereStore s1 = moving_aggregate(100, 5);
     SphereStore s2 = s1;
