@@ -104,15 +104,16 @@ int main() {
   std::printf("Largest error of any sphere's net force when the far pairs' forces (surface gap beyond far_gap\n"
               "+ skin at the list build) are held while every sphere moves by far_refresh (the most it can\n"
               "move before a refresh), against recomputing every pair; units of F_vdw(h_min; r0, r0); default\n"
-              "cutoff 9 r_ref, skin 0.5 r_ref. Rows: far_gap [r_ref]; columns: far_refresh [r_ref].\n\n");
-  const std::vector<double> moves = {1e-4, 1e-3, 1e-2};
+              "cutoff 9 r_ref, skin 0.5 r_ref. Rows: far_gap [r_ref]; columns: far_refresh [r_ref].\n"
+              "Defaults: far_gap 1.5, far_refresh 3e-4.\n\n");
+  const std::vector<double> moves = {1e-4, 3e-4, 1e-3, 1e-2};
   for (int kind = 0; kind < 2; ++kind) {
     for (std::size_t n : {300, 1800}) {
       SphereStore s = kind == 0 ? compact_fcc_aggregate(n, r0, rho) : porous_ballistic_aggregate(n, lognormal, rho, 1);
       const double rr = reference_radius(s);
       std::printf("%s N = %zu\n\n| far_gap |", kind == 0 ? "compact fcc" : "porous BPCA", n);
       for (double m : moves) std::printf(" %g |", m);
-      std::printf("\n|---|---|---|---|\n");
+      std::printf("\n|---|---|---|---|---|\n");
       for (double g : {1.5, 2.0, 3.0, 4.0}) {
         std::printf("| %g |", g);
         for (double m : moves) std::printf(" %.1e |", hold_error(s, p, 9.0 * rr, g * rr, m * rr, r0));

@@ -22,8 +22,8 @@ struct EngineConfig {
   bool exact_pairs = false;          // all pairs, no cutoff (validation reference)
   double cutoff_gap = 9.0;           // vdW neglected beyond this surface gap [r_ref] (results/cutoff_study.md)
   double skin = 0.5;                 // Verlet skin [r_ref]
-  double far_gap = 3.0;              // pairs beyond this gap (+ skin) are "far" [r_ref]; >= cutoff_gap: none
-  double far_refresh = 1e-3;         // far forces recomputed after any sphere moves this much [r_ref]
+  double far_gap = 1.5;              // pairs beyond this gap (+ skin) are "far" [r_ref]; >= cutoff_gap: none
+  double far_refresh = 3e-4;         // far forces recomputed after any sphere moves this much [r_ref]
 };
 
 void validate(const EngineConfig& e);
