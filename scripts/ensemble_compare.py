@@ -1,0 +1,114 @@
+#!/usr/bin/python3
+"""Compare the structure of two ensembles of grown aggregates.
+
+Grows `--seeds` aggregates for each of two variants A and B of a growth
+configuration (each variant: a list of `key=value` overrides for
+`dustagg grow --set`), then compares the distributions of the structure
+metrics (P_abc, P_KBM, A, S, coordination) between A and B: mean and standard
+error of each, their difference in units of the combined standard error, and
+the two-sample Kolmogorov-Smirnov statistic with its asymptotic p-value.
+
+Used for the validation studies of the settle criterion (settle vs fixed
+duration) and of the time-step factor c. Finished runs are kept, so an
+interrupted study resumes; runs go `--jobs` at a time.
+
+Example:
+  scripts/ensemble_compare.py --N 10 --seeds 30 --jobs 2 \\
+      --a collision.duration=settle --b collision.duration=fixed \\
+      --out results/validation/N10_settle_vs_fixed
+"""
+import argparse
+import json
+import math
+import os
+import subprocess
+import sys
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+METRICS = ["P_abc", "P_KBM", "A", "S", "coordination"]
+
+
+def ks_2samp(a, b):
+    """Two-sample KS statistic and asymptotic p-value (Kolmogorov distribution)."""
+    a, b = np.sort(a), np.sort(b)
+    grid = np.concatenate([a, b])
+    cdf_a = np.searchsorted(a, grid, side="right") / len(a)
+    cdf_b = np.searchsorted(b, grid, side="right") / len(b)
+    d = float(np.max(np.abs(cdf_a - cdf_b)))
+    if d == 0.0:
+        return d, 1.0
+    n = len(a) * len(b) / (len(a) + len(b))
+    lam = (math.sqrt(n) + 0.12 + 0.11 / math.sqrt(n)) * d
+    p = 2.0 * sum((-1) ** (k - 1) * math.exp(-2.0 * k * k * lam * lam) for k in range(1, 101))
+    return d, min(max(p, 0.0), 1.0)
+
+
+def run_one(binary, out_dir, variant, overrides, n, m, seed):
+    path = os.path.join(out_dir, f"{variant}_seed{seed:03d}.txt")
+    meta = path + ".json"
+    if os.path.exists(meta):
+        with open(meta) as f:
+            if json.load(f).get("complete"):
+                return path
+    cmd = [binary, "grow", "--N", str(n), "--M", str(m), "--seed", str(seed), "--out", path, "--quiet", "--resume"]
+    for o in overrides:
+        cmd += ["--set", o]
+    subprocess.run(cmd, check=True)
+    return path
+
+
+def load(path):
+    with open(path + ".json") as f:
+        j = json.load(f)
+    steps = sum(c["steps"] for c in j["collisions"])
+    return [j["metrics"][k] for k in METRICS], j["wall_time_s"], steps
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--N", type=int, required=True)
+    ap.add_argument("--M", type=int, default=1)
+    ap.add_argument("--seeds", type=int, default=30)
+    ap.add_argument("--first-seed", type=int, default=1)
+    ap.add_argument("--a", nargs="*", default=[], help="overrides of variant A (key=value)")
+    ap.add_argument("--b", nargs="*", default=[], help="overrides of variant B (key=value)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--out", required=True, help="directory for the runs and the report (report.md)")
+    ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    seeds = range(args.first_seed, args.first_seed + args.seeds)
+    jobs = [(v, o, s) for s in seeds for v, o in (("A", args.a), ("B", args.b))]
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        paths = list(pool.map(lambda t: run_one(args.binary, args.out, t[0], t[1], args.N, args.M, t[2]), jobs))
+    data = {"A": [], "B": []}
+    cost = {"A": [0.0, 0], "B": [0.0, 0]}
+    for (v, _, _), p in zip(jobs, paths):
+        values, wall, steps = load(p)
+        data[v].append(values)
+        cost[v][0] += wall
+        cost[v][1] += steps
+    lines = [f"# Ensemble comparison, N = {args.N}, M = {args.M}, {args.seeds} seeds (from {args.first_seed})", "",
+             f"A: `{' '.join(args.a) or '(defaults)'}`  ", f"B: `{' '.join(args.b) or '(defaults)'}`", "",
+             f"Command: `{' '.join(sys.argv)}`", "",
+             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | KS D | KS p |", "|---|---|---|---|---|---|"]
+    a, b = np.array(data["A"]), np.array(data["B"])
+    for k, name in enumerate(METRICS):
+        xa, xb = a[:, k], b[:, k]
+        ea, eb = xa.std(ddof=1) / math.sqrt(len(xa)), xb.std(ddof=1) / math.sqrt(len(xb))
+        z = (xa.mean() - xb.mean()) / math.hypot(ea, eb) if math.hypot(ea, eb) > 0 else 0.0
+        d, p = ks_2samp(xa, xb)
+        lines.append(f"| {name} | {xa.mean():.4f} +- {ea:.4f} | {xb.mean():.4f} +- {eb:.4f} | {z:+.2f} | {d:.3f} | {p:.3f} |")
+    lines += ["", f"Cost: A {cost['A'][1] / args.seeds:.3g} steps and {cost['A'][0] / args.seeds:.1f} s per aggregate; "
+                  f"B {cost['B'][1] / args.seeds:.3g} steps and {cost['B'][0] / args.seeds:.1f} s per aggregate "
+                  f"(wall, {args.jobs} at a time)."]
+    report = "\n".join(lines) + "\n"
+    with open(os.path.join(args.out, "report.md"), "w") as f:
+        f.write(report)
+    print(report)
+
+
+if __name__ == "__main__":
+    main()
