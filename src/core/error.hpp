@@ -2,6 +2,7 @@
 // Errors a user can act on. A ConfigError names the configuration key, the
 // offending value and what is allowed, so a bad input never becomes a silent
 // wrong number.
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -27,5 +28,15 @@ class RuntimeFailure : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+// Checks shared by every validate(): throw a ConfigError naming the key.
+inline void require_positive(const std::string& key, double v) {
+  if (!(v > 0.0) || v == std::numeric_limits<double>::infinity())
+    throw ConfigError(key, std::to_string(v), "must be a finite number > 0");
+}
+inline void require_non_negative(const std::string& key, double v) {
+  if (!(v >= 0.0) || v == std::numeric_limits<double>::infinity())
+    throw ConfigError(key, std::to_string(v), "must be a finite number >= 0");
+}
 
 }  // namespace dustagg

@@ -19,15 +19,12 @@ const char* to_string(PairOutcome o) {
 }
 
 void validate(const PairSetup& s) {
-  auto positive = [](const char* key, double v) {
-    if (!std::isfinite(v) || v <= 0.0) throw ConfigError(key, std::to_string(v), "must be a finite number > 0");
-  };
-  positive("r1", s.r1);
-  positive("r2", s.r2);
-  positive("speed", s.speed);
+  require_positive("r1", s.r1);
+  require_positive("r2", s.r2);
+  require_positive("speed", s.speed);
   if (std::isnan(s.max_time) || s.max_time == 0.0) throw ConfigError("max_time", std::to_string(s.max_time), "must be > 0 [s], or < 0 for automatic");
-  positive("rest_tolerance", s.rest_tolerance);
-  positive("rest_window", s.rest_window);
+  require_positive("rest_tolerance", s.rest_tolerance);
+  require_positive("rest_window", s.rest_window);
   if (!std::isfinite(s.impact_parameter) || s.impact_parameter < 0.0 || s.impact_parameter >= s.r1 + s.r2)
     throw ConfigError("impact_parameter", std::to_string(s.impact_parameter),
                       "must be in [0, r1 + r2) so that the spheres meet");

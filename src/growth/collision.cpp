@@ -17,13 +17,10 @@
 namespace dustagg {
 
 void validate(const CollisionSettings& c) {
-  auto positive = [](const char* key, double v) {
-    if (!std::isfinite(v) || v <= 0.0) throw ConfigError(key, std::to_string(v), "must be a finite number > 0");
-  };
-  positive("growth.T", c.temperature);
-  positive("collision.max_time", c.max_time);
-  positive("collision.settle_window", c.settle_window);
-  positive("collision.settle_energy", c.settle_energy);
+  require_positive("growth.T", c.temperature);
+  require_positive("collision.max_time", c.max_time);
+  require_positive("collision.settle_window", c.settle_window);
+  require_positive("collision.settle_energy", c.settle_energy);
   if (c.check_every < 1) throw ConfigError("collision.check_every", std::to_string(c.check_every), "must be >= 1");
   if (c.max_retries < 0) throw ConfigError("collision.max_retries", std::to_string(c.max_retries), "must be >= 0");
   if (!(c.connect_factor >= 1.0)) throw ConfigError("collision.connect_factor", std::to_string(c.connect_factor), "must be >= 1");

@@ -9,21 +9,18 @@
 namespace dustagg {
 
 void validate(const EngineConfig& e) {
-  auto positive = [](const char* key, double v) {
-    if (!std::isfinite(v) || v <= 0.0) throw ConfigError(key, std::to_string(v), "must be a finite number > 0");
-  };
-  positive("material.density", e.density);
+  require_positive("material.density", e.density);
   validate(e.contact);
-  if (e.fixed_k_in) positive("contact.k_in", *e.fixed_k_in);
-  positive("stiffness.kappa", e.stiffness.kappa);
-  positive("stiffness.dmax", e.stiffness.dmax);
-  positive("stiffness.v_floor", e.stiffness.v_floor);
-  positive("engine.c", e.c);
+  if (e.fixed_k_in) require_positive("contact.k_in", *e.fixed_k_in);
+  require_positive("stiffness.kappa", e.stiffness.kappa);
+  require_positive("stiffness.dmax", e.stiffness.dmax);
+  require_positive("stiffness.v_floor", e.stiffness.v_floor);
+  require_positive("engine.c", e.c);
   if (e.c > 0.2) throw ConfigError("engine.c", std::to_string(e.c), "must be <= 0.2 (a contact needs many steps)");
-  positive("engine.cutoff_gap", e.cutoff_gap);
-  positive("engine.skin", e.skin);
-  positive("engine.far_gap", e.far_gap);
-  positive("engine.far_refresh", e.far_refresh);
+  require_positive("engine.cutoff_gap", e.cutoff_gap);
+  require_positive("engine.skin", e.skin);
+  require_positive("engine.far_gap", e.far_gap);
+  require_positive("engine.far_refresh", e.far_refresh);
 }
 
 double reference_radius(const SphereStore& spheres) {

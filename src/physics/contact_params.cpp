@@ -8,13 +8,8 @@
 namespace dustagg {
 namespace {
 std::string num(double v) { return std::to_string(v); }
-
-void require_positive(const char* key, double v) {
-  if (!std::isfinite(v) || v <= 0.0) throw ConfigError(std::string("contact.") + key, num(v), "must be a finite number > 0");
-}
-void require_non_negative(const char* key, double v) {
-  if (!std::isfinite(v) || v < 0.0) throw ConfigError(std::string("contact.") + key, num(v), "must be a finite number >= 0");
-}
+void require_positive(const char* key, double v) { dustagg::require_positive(std::string("contact.") + key, v); }
+void require_non_negative(const char* key, double v) { dustagg::require_non_negative(std::string("contact.") + key, v); }
 }  // namespace
 
 void validate(const ContactParams& p) {
