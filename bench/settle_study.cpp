@@ -1,28 +1,54 @@
-// Validation of the settle criterion (issue 3, study a): for collisions of
-// monomer growth runs at 1000 K, the same collision is run twice from the
-// same state and random stream: once stopped by the settle criterion, once
-// for the full fixed duration (5e-4 s). Both trajectories are identical up to
-// the settle point, so the difference of their end states is exactly how
-// much the structure still changed after the criterion stopped:
+// Validation of the settle criterion (issue 3, studies a and b).
+//
+// Grows aggregates exactly as `dustagg grow --set collision.duration=fixed`
+// does (same configuration keys, same random streams), and before every
+// collision runs the same collision a second time, from the same state and
+// random stream, stopped by the settle criterion. Both trajectories are
+// identical up to the settle point, so the difference of their end states is
+// exactly how much the structure still changed after the criterion stopped
+// (study a):
 //   - the largest sphere displacement after removing the best-fit rigid motion
 //     (Kabsch), in units of r0;
-//   - contacts (d < 1.01 (ri + rj)) made or broken.
-// Writes one Markdown row per collision to stdout.
+//   - contacts (d < connect_factor (ri + rj)) made or broken.
+// The grown fixed-duration aggregates are written as the project's aggregate
+// files (OUT/fixed_N<N>_M<M>_seedNNN.txt + .json, with metrics), so that their ensemble
+// can be compared with settle-criterion growth (study b,
+// scripts/ensemble_compare.py). A seed whose files exist is not run again
+// (its table rows are kept in OUT/rows_<name>.md): an interrupted study resumes.
 //
-//   build/release/bench/settle_study [max_N] [seeds] [first_seed] [c]
+//   build/release/bench/settle_study --out DIR --seeds 30 [--first-seed 1]
+//       [--settle-until N0] [--set key=value ...] [CONFIG.toml]
+// --settle-until N0 grows the first N0 monomers by the settle criterion alone
+// and compares only the collisions after it (samples of large aggregates at
+// the cost of a few fixed-duration collisions; files OUT/fromN0_N<N>_M<M>_seedNNN.*).
+// prints one Markdown row per collision to stdout.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <set>
+#include <sstream>
+#include <string>
 #include <utility>
+#include <vector>
 
+#include "core/error.hpp"
 #include "growth/collision.hpp"
 #include "growth/grow.hpp"
 #include "growth/rigid_motion.hpp"
+#include "io/aggregate_file.hpp"
+#include "io/atomic_file.hpp"
+#include "io/growth_records.hpp"
+#include "io/json_util.hpp"
+#include "io/library_file.hpp"
+#include "io/read_growth_config.hpp"
 
 using namespace dustagg;
 
 namespace {
+
 std::set<std::pair<std::size_t, std::size_t>> contact_set(const SphereStore& s, double factor) {
   std::set<std::pair<std::size_t, std::size_t>> c;
   for (std::size_t i = 0; i < s.size(); ++i)
@@ -32,42 +58,154 @@ std::set<std::pair<std::size_t, std::size_t>> contact_set(const SphereStore& s, 
     }
   return c;
 }
+
+struct Args {
+  std::string out, config_file;
+  int seeds = 1, first_seed = 1;
+  std::uint32_t settle_until = 0;  // grow with the settle criterion alone up to this N, then compare
+  std::vector<std::string> sets;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
+      return argv[++i];
+    };
+    if (s == "--out") a.out = value();
+    else if (s == "--seeds") a.seeds = std::atoi(value().c_str());
+    else if (s == "--first-seed") a.first_seed = std::atoi(value().c_str());
+    else if (s == "--set") a.sets.push_back(value());
+    else if (s == "--settle-until") a.settle_until = static_cast<std::uint32_t>(std::atoi(value().c_str()));
+    else if (!s.empty() && s[0] != '-') a.config_file = s;
+    else throw ConfigError("argument", s, "--out DIR, --seeds S, --first-seed F, --settle-until N0, --set key=value, CONFIG.toml");
+  }
+  if (a.out.empty()) throw ConfigError("--out", "(missing)", "a directory for the grown aggregates");
+  if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
+  return a;
+}
+
+// One seed: the table rows, and the fixed-duration aggregate written to `path`.
+std::string run_seed(const Args& args, int seed, const std::string& path) {
+  Config cfg = args.config_file.empty() ? Config{} : Config::from_file(args.config_file);
+  for (const auto& s : args.sets) cfg.set(s);
+  cfg.set("growth.seed=" + std::to_string(seed));
+  cfg.set("collision.duration=\"fixed\"");
+  cfg.set("output.path=\"" + path + "\"");
+  const io::GrowthConfig g = io::read_growth_config(cfg);
+  cfg.reject_unknown();
+  if (g.plan.mode != GrowthMode::collisions)
+    throw ConfigError("growth.mode", to_string(g.plan.mode), "the settle study needs collisions");
+
+  std::optional<FragmentLibrary> library;
+  GrowthPlan plan = g.plan;
+  if (plan.M > 1) {
+    library = io::read_library(g.library_dir, g.engine.density);
+    if (plan.M > library->max_stage())
+      throw ConfigError("growth.M", std::to_string(plan.M), "is larger than the library's size");
+    plan.library = &*library;
+  }
+  CollisionSettings settle = g.collision;
+  settle.fixed_duration = false;
+
+  std::ostringstream rows;
+  std::optional<std::pair<SphereStore, CollisionRecord>> shadow;  // settle run of the pending collision
+  GrowthCallbacks cb;
+  cb.on_stage = [&](const GrowthState& st) {
+    if (shadow) {  // st.aggregate is the fixed-duration result of the same collision
+      const SphereStore& a = shadow->first;
+      const CollisionRecord& ra = shadow->second;
+      const CollisionRecord& rb = st.records.back();
+      const double disp = non_rigid_displacement(a.pos, st.aggregate.pos) / plan.radii.r0;
+      const auto ca = contact_set(a, settle.connect_factor), cb2 = contact_set(st.aggregate, settle.connect_factor);
+      std::size_t made = 0, broken = 0;
+      for (const auto& c : cb2) made += ca.count(c) == 0;
+      for (const auto& c : ca) broken += cb2.count(c) == 0;
+      char line[512];
+      std::snprintf(line, sizeof line, "| %d | %u | %zu | %.3g | %.3g | %llu | %llu | %u/%u | %.2e | %zu | %zu |\n", seed,
+                    rb.index, a.size(), ra.speed, ra.simulated_time, static_cast<unsigned long long>(ra.steps),
+                    static_cast<unsigned long long>(rb.steps), ra.retries, rb.retries, disp, made, broken);
+      rows << line;
+      std::fputs(line, stdout);
+      std::fflush(stdout);
+    }
+    shadow.reset();
+    if (st.projectiles_used < plan.C) {
+      SphereStore a = st.aggregate;
+      const std::uint32_t p = st.projectiles_used;
+      const CollisionRecord ra = collide(a, draw_projectile(plan, p), g.engine, settle, plan.seed, p, {}, plan.weld);
+      shadow.emplace(std::move(a), ra);
+    }
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<GrowthState> start;
+  if (args.settle_until > 0) {  // the first stages by the settle criterion alone (not compared)
+    if (args.settle_until % plan.M != 0 || args.settle_until >= plan.N)
+      throw ConfigError("--settle-until", std::to_string(args.settle_until),
+                        "must be a multiple of growth.M and smaller than growth.N");
+    GrowthPlan first = plan;
+    first.C = args.settle_until / plan.M;
+    first.N = first.C * plan.M;
+    start = grow(first, g.engine, settle);
+    cb.on_stage(*start);  // the shadow of the first compared collision
+  }
+  const GrowthState st = grow(plan, g.engine, g.collision, cb, std::move(start));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::ordered_json j;
+  j["program"] = "dustagg settle_study (fixed-duration growth; wall time includes the settle shadow runs)";
+  j["complete"] = true;
+  j["settle_until"] = args.settle_until;  // > 0: the first settle_until monomers grown by the settle criterion alone
+  j["seed"] = plan.seed;
+  j["N"] = plan.N;
+  j["M"] = plan.M;
+  j["C"] = plan.C;
+  j["wall_time_s"] = wall;
+  j["config"] = to_json(cfg.resolved());
+  auto recs = nlohmann::ordered_json::array();
+  for (const auto& r : st.records) recs.push_back(io::to_json(r));
+  j["collisions"] = recs;
+  j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
+  io::write_aggregate(path, st.aggregate, j);
+  return rows.str();
+}
+
 }  // namespace
 
-int main(int argc, char** argv) {
-  const std::uint32_t max_n = argc > 1 ? static_cast<std::uint32_t>(std::atoi(argv[1])) : 12;
-  const int seeds = argc > 2 ? std::atoi(argv[2]) : 1;
-  const int first_seed = argc > 3 ? std::atoi(argv[3]) : 1;
-  EngineConfig engine;
-  if (argc > 4) engine.c = std::atof(argv[4]);
-  CollisionSettings settle;
-  CollisionSettings fixed = settle;
-  fixed.fixed_duration = true;
-  std::printf("| seed | collision | N after | speed [cm/s] | t_settle [s] | steps settle | steps fixed | max non-rigid displacement [r0] | contacts made | contacts broken |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|\n");
-  for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
-    GrowthPlan plan = make_plan(max_n, 1, std::nullopt);
-    plan.seed = static_cast<std::uint64_t>(seed);
-    // the settle-criterion growth, stage by stage
-    GrowthState st;
-    const Projectile first = draw_projectile(plan, 0);
-    st.aggregate.add(first.pos[0], first.radius[0], engine.density);
-    for (std::uint32_t p = 1; p < plan.C; ++p) {
-      const Projectile proj = draw_projectile(plan, p);
-      SphereStore a = st.aggregate, b = st.aggregate;
-      const CollisionRecord ra = collide(a, proj, engine, settle, plan.seed, p);
-      const CollisionRecord rb = collide(b, proj, engine, fixed, plan.seed, p);
-      const double disp = non_rigid_displacement(a.pos, b.pos) / plan.radii.r0;
-      const auto ca = contact_set(a, settle.connect_factor), cb = contact_set(b, settle.connect_factor);
-      std::size_t made = 0, broken = 0;
-      for (const auto& c : cb) made += ca.count(c) == 0;
-      for (const auto& c : ca) broken += cb.count(c) == 0;
-      std::printf("| %d | %u | %zu | %.3g | %.3g | %llu | %llu | %.2e | %zu | %zu |\n", seed, p, a.size(), ra.speed,
-                  ra.simulated_time, static_cast<unsigned long long>(ra.steps),
-                  static_cast<unsigned long long>(rb.steps), disp, made, broken);
-      std::fflush(stdout);
-      st.aggregate = a;  // continue the growth with the settle-criterion result
+int main(int argc, char** argv) try {
+  const Args args = parse(argc, argv);
+  std::filesystem::create_directories(args.out);
+  std::printf("| seed | collision | N after | speed [cm/s] | t_settle [s] | steps settle | steps fixed | retries s/f | "
+              "max non-rigid displacement [r0] | contacts made | contacts broken |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::fflush(stdout);
+  // N and M name the files, so that studies of several sizes can share a directory
+  Config probe = args.config_file.empty() ? Config{} : Config::from_file(args.config_file);
+  for (const auto& s : args.sets) probe.set(s);
+  const io::GrowthConfig pg = io::read_growth_config(probe);
+  const std::uint32_t plan_n = pg.plan.N, plan_m = pg.plan.M;
+  for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
+    char name[64];
+    std::snprintf(name, sizeof name, "seed%03d", seed);
+    // pure fixed-duration growth (an ensemble for study b) or a settle/fixed hybrid
+    const std::string prefix = (args.settle_until > 0 ? "from" + std::to_string(args.settle_until) + "_" : "fixed_") +
+                               "N" + std::to_string(plan_n) + "_M" + std::to_string(plan_m) + "_";
+    const std::string path = args.out + "/" + prefix + name + ".txt";
+    const std::string rows_path = args.out + "/rows_" + prefix + name + ".md";
+    if (std::filesystem::exists(path + ".json") && std::filesystem::exists(rows_path)) {
+      std::ifstream in(rows_path);
+      std::stringstream ss;
+      ss << in.rdbuf();
+      std::fputs(ss.str().c_str(), stdout);
+      continue;
     }
+    const std::string rows = run_seed(args, seed, path);
+    io::write_file_atomically(rows_path, rows);
   }
   return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "settle_study: %s\n", e.what());
+  return 1;
 }

@@ -10,12 +10,19 @@ the two-sample Kolmogorov-Smirnov statistic with its asymptotic p-value.
 
 Used for the validation studies of the settle criterion (settle vs fixed
 duration) and of the time-step factor c. Finished runs are kept, so an
-interrupted study resumes; runs go `--jobs` at a time.
+interrupted study resumes; runs go `--jobs` at a time. A variant can instead
+be read from aggregates grown elsewhere (`--a-files` / `--b-files`, a path
+pattern with {seed}, e.g. the fixed-duration aggregates of
+bench/settle_study, or the runs of an earlier comparison); those must exist.
 
 Example:
   scripts/ensemble_compare.py --N 10 --seeds 30 --jobs 2 \\
       --a collision.duration=settle --b collision.duration=fixed \\
       --out results/validation/N10_settle_vs_fixed
+  scripts/ensemble_compare.py --N 10 --seeds 30 \\
+      --a-files 'results/validation/N10_c0.01_vs_c0.03/B_seed{seed:03d}.txt' \\
+      --b-files 'results/validation/settle_study_c0.03/fixed_N10_M1_seed{seed:03d}.txt' \\
+      --out results/validation/N10_settle_vs_fixed_c0.03
 """
 import argparse
 import json
@@ -45,7 +52,16 @@ def ks_2samp(a, b):
     return d, min(max(p, 0.0), 1.0)
 
 
-def run_one(binary, out_dir, variant, overrides, n, m, seed):
+def run_one(binary, out_dir, variant, overrides, n, m, seed, pattern=None):
+    if pattern:
+        path = pattern.format(seed=seed)
+        if not os.path.exists(path + ".json"):
+            sys.exit(f"ensemble_compare: {path}.json (variant {variant}, seed {seed}) does not exist")
+        with open(path + ".json") as f:
+            j = json.load(f)
+        if not j.get("complete") or j.get("N") != n or j.get("M") != m:
+            sys.exit(f"ensemble_compare: {path}.json is not a complete aggregate of N = {n}, M = {m}")
+        return path
     path = os.path.join(out_dir, f"{variant}_seed{seed:03d}.txt")
     meta = path + ".json"
     if os.path.exists(meta):
@@ -74,6 +90,8 @@ def main():
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--a", nargs="*", default=[], help="overrides of variant A (key=value)")
     ap.add_argument("--b", nargs="*", default=[], help="overrides of variant B (key=value)")
+    ap.add_argument("--a-files", help="read variant A from these files (pattern with {seed}) instead of growing it")
+    ap.add_argument("--b-files", help="read variant B from these files (pattern with {seed}) instead of growing it")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True, help="directory for the runs and the report (report.md)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
@@ -81,8 +99,10 @@ def main():
     os.makedirs(args.out, exist_ok=True)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(v, o, s) for s in seeds for v, o in (("A", args.a), ("B", args.b))]
+    files = {"A": args.a_files, "B": args.b_files}
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        paths = list(pool.map(lambda t: run_one(args.binary, args.out, t[0], t[1], args.N, args.M, t[2]), jobs))
+        paths = list(pool.map(lambda t: run_one(args.binary, args.out, t[0], t[1], args.N, args.M, t[2], files[t[0]]),
+                              jobs))
     data = {"A": [], "B": []}
     cost = {"A": [0.0, 0], "B": [0.0, 0]}
     for (v, _, _), p in zip(jobs, paths):
@@ -91,7 +111,8 @@ def main():
         cost[v][0] += wall
         cost[v][1] += steps
     lines = [f"# Ensemble comparison, N = {args.N}, M = {args.M}, {args.seeds} seeds (from {args.first_seed})", "",
-             f"A: `{' '.join(args.a) or '(defaults)'}`  ", f"B: `{' '.join(args.b) or '(defaults)'}`", "",
+             f"A: `{args.a_files or ' '.join(args.a) or '(defaults)'}`  ",
+             f"B: `{args.b_files or ' '.join(args.b) or '(defaults)'}`", "",
              f"Command: `{' '.join(sys.argv)}`", "",
              "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | KS D | KS p |", "|---|---|---|---|---|---|"]
     a, b = np.array(data["A"]), np.array(data["B"])
