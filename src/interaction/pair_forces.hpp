@@ -5,12 +5,13 @@
 // skipped exactly here, so the result does not depend on when a neighbour
 // list was built; for the exact path pass gap_cutoff = +infinity.
 //
-// Each row runs in two passes. Pass 1 is branch-free over all partners and
+// Each row runs in three passes. Pass 1 is branch-free over all partners and
 // vectorises: distances, contact flags and the non-contact van der Waals
-// force F(max(gap, h_min)) / d * dx. Pass 2 accumulates those in partner
-// order and evaluates the full contact kernel (paper_contact.hpp) for the few
-// overlapping pairs. Summation order is fixed by the row order, so results are
-// bit-identical run to run.
+// force F(max(gap, h_min)) / d * dx (zero for overlapping pairs). Pass 2
+// accumulates those in partner order, branch-free, and lists the overlapping
+// pairs; pass 3 evaluates the full contact kernel (paper_contact.hpp) for
+// them, in partner order. Summation order is fixed by the row order, so
+// results are bit-identical run to run.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -95,6 +96,7 @@ class PairForces {
   std::vector<double> gx_, gy_, gz_, gr_;         // partners of the current row, gathered
   std::vector<double> fx_, fy_, fz_;              // per partner of the current row
   std::vector<double> touch_;                     // 1 where the pair overlaps
+  std::vector<std::uint32_t> contact_idx_;        // partners of the current row that overlap
   std::vector<Vec3> far_force_;                   // forces of the far pairs at their last refresh
 };
 
@@ -116,6 +118,7 @@ inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
     fy_.resize(longest_row);
     fz_.resize(longest_row);
     touch_.resize(longest_row);
+    contact_idx_.resize(longest_row + 1);
   }
 }
 
@@ -150,15 +153,23 @@ void PairForces::row(std::uint32_t i, std::span<const std::uint32_t> partners, S
   }
   // pass 1: branch-free, vectorisable
   detail::noncontact_row(m, gx, gy, gz, gr, xi, yi, zi, ri, ri3, gap_cutoff, p.h_min, a64, fx, fy, fz, touch);
-  // pass 2: accumulate in partner order; the full kernel for the few contacts
+  // pass 2: accumulate the non-contact forces in partner order, branch-free
+  // (fx.. are zero for contacts), listing the contacts on the way
   Vec3 fi{};
+  std::size_t nc = 0;
+  std::uint32_t* __restrict cidx = contact_idx_.data();
   for (std::size_t k = 0; k < m; ++k) {
-    const std::uint32_t j = js[k];
     const Vec3 f{fx[k], fy[k], fz[k]};
     fi += f;
-    force[j] -= f;
-    if constexpr (Contacts) {
-      if (touch[k] == 0.0) continue;
+    force[js[k]] -= f;
+    cidx[nc] = static_cast<std::uint32_t>(k);
+    nc += touch[k] != 0.0;
+  }
+  // pass 3: the full kernel for the few contacts, in partner order
+  if constexpr (Contacts) {
+    for (std::size_t c = 0; c < nc; ++c) {
+      const std::size_t k = cidx[c];
+      const std::uint32_t j = js[k];
       const Vec3 dx = s.pos[j] - s.pos[i];
       ContactInput in;
       in.d2 = norm2(dx);

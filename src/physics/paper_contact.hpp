@@ -58,8 +58,9 @@ inline ContactOutput paper_contact(const ContactParams& p, const ContactInput& i
   const double f_vdw = p.cohesion ? vdw::force(p.h_min, in.ri, in.rj, p.hamaker) : 0.0;
   out.force_i = (f_vdw - out.f_elastic) * in.n;
 
-  const Vec3 r_ai = in.n * (in.d * in.ri / s);
-  const Vec3 r_aj = in.n * (-in.d * in.rj / s);
+  const double q = in.d / s;  // lever arms r_ai = n d ri / s, r_aj = -n d rj / s
+  const Vec3 r_ai = in.n * (q * in.ri);
+  const Vec3 r_aj = in.n * (-q * in.rj);
 
   Vec3 f_s{};
   if (p.sliding && p.mu_s > 0.0) {

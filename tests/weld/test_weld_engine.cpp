@@ -122,13 +122,15 @@ TEST(WeldEngine, VerletListEqualsExplicitAllPairsWithBodies) {
 }
 
 // Golden hashes of the full state (pos, vel, omega bytes) after 300 steps of
-// a 100-sphere aggregate, cutoff and exact paths, produced by the engine
-// BEFORE rigid bodies were added to it (commit 9cc3ae3, same compiler flags:
-// -ffp-contract=off makes them independent of -march). Without bodies the
-// engine must still produce exactly these bytes, with no BodyStore and with
-// an empty one. Regenerate only for an intended change of the free path.
+// a 100-sphere aggregate, cutoff and exact paths, produced by the free-sphere
+// engine (first recorded before rigid bodies were added to it, commit
+// 9cc3ae3; regenerated for the reordered contact summation of the force
+// loop, 2026-12-16; same compiler flags: -ffp-contract=off makes them
+// independent of -march). Without bodies the engine must still produce
+// exactly these bytes, with no BodyStore and with an empty one. Regenerate
+// only for an intended change of the free path.
 TEST(WeldEngine, WithoutBodiesTheEngineIsBitIdenticalToBefore) {
-  const std::uint64_t golden[2] = {0xf1fc53bae8adfd6bULL, 0x9edfb96422dcceb1ULL};
+  const std::uint64_t golden[2] = {0x71067fd502b85379ULL, 0x6072c8f15b27e567ULL};
   for (const bool exact : {false, true}) {
     EngineConfig cfg;  // the defaults of commit 9cc3ae3, pinned so that a change of defaults does not move the golden
     cfg.c = 0.01;

@@ -1,0 +1,60 @@
+#!/usr/bin/python3
+"""Growth benchmark: wall time and steps per collision to grow aggregates by
+monomers (defaults: 1000 K, lognormal radii), one run per size, one core each.
+
+Grows `dustagg grow --N n --seed S` for each n of `--sizes` into `--out`
+(finished runs are kept and reused, so an interrupted benchmark resumes) and
+prints a Markdown table: wall time, collisions, total steps, mean and median
+steps per collision, collisions that ran to max_time, mean particle-steps per
+second (sum over collisions of N x steps / wall).
+
+Example (the recorded benchmark, results/growth_benchmark.md):
+  scripts/growth_benchmark.py --sizes 30 100 300 --out /tmp/gbench
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", type=int, nargs="+", default=[30, 100, 300])
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--set", nargs="*", default=[], help="overrides (key=value) for dustagg grow --set")
+    ap.add_argument("--out", required=True, help="directory for the grown aggregates")
+    ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
+    args = ap.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    rows = ["| N | wall [s] | wall [min] | collisions | total steps | mean steps/collision | median steps/collision "
+            "| ran to max_time | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|"]
+    for n in args.sizes:
+        path = os.path.join(args.out, f"N{n}_seed{args.seed}.txt")
+        done = False
+        if os.path.exists(path + ".json"):
+            with open(path + ".json") as f:
+                done = bool(json.load(f).get("complete"))
+        if not done:
+            cmd = [args.binary, "grow", "--N", str(n), "--seed", str(args.seed), "--out", path, "--resume"]
+            for o in args.set:
+                cmd += ["--set", o]
+            subprocess.run(cmd, check=True)
+        with open(path + ".json") as f:
+            j = json.load(f)
+        cs = j["collisions"]
+        steps = sorted(c["steps"] for c in cs)
+        total = sum(steps)
+        median = steps[len(steps) // 2] if len(steps) % 2 else 0.5 * (steps[len(steps) // 2 - 1] + steps[len(steps) // 2])
+        # each collision k runs k + 1 spheres (monomer growth; k from 1)
+        psteps = sum((c["index"] + 1) * j["M"] * c["steps"] for c in cs)
+        unsettled = sum(1 for c in cs if not c["settled"])
+        wall = j["wall_time_s"]
+        rows.append(f"| {n} | {wall:.0f} | {wall / 60:.1f} | {len(cs)} | {total:.3g} | {total / len(cs):.3g} | "
+                    f"{median:.3g} | {unsettled} | {psteps / wall:.3g} |")
+    print(f"Command: `{' '.join(sys.argv)}`\n")
+    print("\n".join(rows))
+
+
+if __name__ == "__main__":
+    main()
