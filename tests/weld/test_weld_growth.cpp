@@ -168,6 +168,53 @@ TEST(WeldGrowth, WeldedAndBoundCopiesEndCloseAtLowSpeed) {
   EXPECT_LT(place, 5e-3 * r0);
 }
 
+// The default time-step factor is converged for a collision like the one
+// above (a BOUND fragment of 5, at rest, hit at ~1.5 cm/s): halving c leaves
+// its outcome unchanged to 5e-3 r0 (same measures as above). This is the
+// case that rules out a larger default: with c >= 0.0175 the fragment's
+// kinetic sliding friction lets it restructure (its spheres end ~0.8 r0 from
+// the converged result, ~1.5 r0 after the full 5e-4 s), while c = 0.0025 ...
+// 0.015 all give the converged result, which is also the welded copy's
+// (results/validation/README.md, time-step factor). A default raised to 0.03
+// fails here (measured: 0.8 r0).
+TEST(WeldGrowth, LowSpeedBoundCollisionIsConvergedInTheTimeStepAtTheDefault) {
+  // the fragment of the scan: the same library grown with c = 0.03 (a fixed
+  // initial condition; with the default-grown fragment the outcome happens
+  // not to be sensitive)
+  EngineConfig lib_engine;
+  lib_engine.c = 0.03;
+  static const FragmentLibrary lib = make_library(1, 5, 1000, GrowthMode::collisions, lib_engine);
+  Projectile frag = lib.aggregates[0].stages[4];
+  for (auto& v : frag.vel) v = {};
+  for (auto& w : frag.omega) w = {};
+  const double r0 = 1e-5;
+  CollisionSettings cs;
+  cs.temperature = std::numbers::pi * frag.mass(2.25) / (8.0 * constants::k_boltzmann);  // mean speed 1 cm/s
+  SphereStore results[2];
+  for (const int half : {0, 1}) {
+    EngineConfig e;
+    if (half) e.c *= 0.5;
+    results[half].add({}, r0, 2.25);
+    collide(results[half], frag, e, cs, 21, 1, {}, false);
+    ASSERT_EQ(results[half].size(), 6u);
+  }
+  auto monomer_to_fragment = [](const SphereStore& s) {
+    Vec3 c{};
+    double m = 0.0;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      c += s.mass[i] * s.pos[i];
+      m += s.mass[i];
+    }
+    return norm(s.pos[0] - c / m);
+  };
+  const double shape = non_rigid_displacement(results[0].pos, results[1].pos);
+  const double place = std::abs(monomer_to_fragment(results[0]) - monomer_to_fragment(results[1]));
+  std::printf("c = %g vs c/2: max non-rigid displacement %.3g r0, monomer place %.3g r0\n", EngineConfig{}.c,
+              shape / r0, place / r0);
+  EXPECT_LT(shape, 5e-3 * r0);
+  EXPECT_LT(place, 5e-3 * r0);
+}
+
 // Derivation: sequential sticking has no dynamics, so welding only labels
 // each fragment (ids 0, 1 in order); monomers (M = 1) are never welded.
 TEST(WeldGrowth, StickingLabelsFragmentsAndLeavesMonomersFree) {
