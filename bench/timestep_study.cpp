@@ -1,0 +1,115 @@
+// Per-collision convergence in the time-step factor c (issue 3, study c).
+//
+// Grows aggregates by monomers with the configured settings (default c and
+// the settle criterion), and before every collision runs the same collision
+// (same state, same random stream: same speed, aim and start) also with c/2
+// and with 3c. The end states are compared with the configured-c result:
+//   - the largest sphere displacement after removing the best-fit rigid
+//     motion (Kabsch), in units of r0;
+//   - contacts (d < connect_factor (ri + rj)) in one end state and not in the other.
+// c/2 vs c says whether the configured c is converged collision by
+// collision; 3c vs c whether a three times larger c would be. Growth goes on
+// from the configured-c result. One Markdown row per collision on stdout,
+// then a summary.
+//
+//   build/release/bench/timestep_study --seeds 10 [--first-seed 1] [--set key=value ...]
+#include <cstdio>
+#include <cstdlib>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.hpp"
+#include "growth/collision.hpp"
+#include "growth/grow.hpp"
+#include "growth/rigid_motion.hpp"
+#include "io/read_growth_config.hpp"
+
+using namespace dustagg;
+
+namespace {
+
+std::size_t contacts_differing(const SphereStore& a, const SphereStore& b, double factor) {
+  std::size_t n = 0;
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = i + 1; j < a.size(); ++j) {
+      const double lim = factor * (a.radius[i] + a.radius[j]);
+      n += (norm2(a.pos[j] - a.pos[i]) < lim * lim) != (norm2(b.pos[j] - b.pos[i]) < lim * lim);
+    }
+  return n;
+}
+
+struct Tally {
+  std::size_t n = 0, over_1e2 = 0, over_1e1 = 0, contact_changed = 0;
+  void add(double disp, std::size_t changed) {
+    ++n;
+    over_1e2 += disp > 1e-2;
+    over_1e1 += disp > 1e-1;
+    contact_changed += changed > 0;
+  }
+  void print(const char* what) const {
+    std::printf("| %s | %zu | %zu (%.3f) | %zu (%.3f) | %zu (%.3f) |\n", what, n, over_1e2, double(over_1e2) / n,
+                over_1e1, double(over_1e1) / n, contact_changed, double(contact_changed) / n);
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  int seeds = 1, first_seed = 1;
+  std::vector<std::string> sets;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
+    if (s == "--seeds") seeds = std::atoi(argv[++i]);
+    else if (s == "--first-seed") first_seed = std::atoi(argv[++i]);
+    else if (s == "--set") sets.push_back(argv[++i]);
+    else throw ConfigError("argument", s, "--seeds S, --first-seed F, --set key=value");
+  }
+  std::printf("| seed | collision | N after | speed [cm/s] | disp c/2 vs c [r0] | contacts differing c/2 vs c | "
+              "disp 3c vs c [r0] | contacts differing 3c vs c |\n|---|---|---|---|---|---|---|---|\n");
+  Tally half, triple;
+  double c_used = 0.0;
+  for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
+    Config cfg;
+    for (const auto& s : sets) cfg.set(s);
+    cfg.set("growth.seed=" + std::to_string(seed));
+    const io::GrowthConfig g = io::read_growth_config(cfg);
+    cfg.reject_unknown();
+    if (g.plan.M != 1 || g.plan.mode != GrowthMode::collisions)
+      throw ConfigError("growth.M", std::to_string(g.plan.M), "the time-step study grows by monomer collisions");
+    c_used = g.engine.c;
+    EngineConfig e_half = g.engine, e_triple = g.engine;
+    e_half.c *= 0.5;
+    e_triple.c *= 3.0;
+    if (e_triple.c > 0.2) throw ConfigError("engine.c", std::to_string(g.engine.c), "3c must stay <= 0.2");
+    const double factor = g.collision.connect_factor;
+    GrowthCallbacks cb;
+    cb.on_stage = [&](const GrowthState& st) {
+      if (st.projectiles_used >= g.plan.C) return;
+      const std::uint32_t p = st.projectiles_used;
+      const Projectile proj = draw_projectile(g.plan, p);
+      SphereStore a = st.aggregate, b = st.aggregate, c = st.aggregate;
+      const CollisionRecord ra = collide(a, proj, g.engine, g.collision, g.plan.seed, p);
+      collide(b, proj, e_half, g.collision, g.plan.seed, p);
+      collide(c, proj, e_triple, g.collision, g.plan.seed, p);
+      const double dh = non_rigid_displacement(a.pos, b.pos) / g.plan.radii.r0;
+      const double dt = non_rigid_displacement(a.pos, c.pos) / g.plan.radii.r0;
+      const std::size_t ch = contacts_differing(a, b, factor), ct = contacts_differing(a, c, factor);
+      half.add(dh, ch);
+      triple.add(dt, ct);
+      std::printf("| %d | %u | %zu | %.3g | %.2e | %zu | %.2e | %zu |\n", seed, p, a.size(), ra.speed, dh, ch, dt, ct);
+      std::fflush(stdout);
+    };
+    grow(g.plan, g.engine, g.collision, cb);
+  }
+  std::printf("\nSummary (c = %g): collisions whose end state differs from the c result\n\n", c_used);
+  std::printf("| comparison | collisions | displacement > 0.01 r0 | > 0.1 r0 | contact set differs |\n|---|---|---|---|---|\n");
+  half.print("c/2 vs c");
+  triple.print("3c vs c");
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "timestep_study: %s\n", e.what());
+  return 1;
+}
