@@ -1,6 +1,6 @@
 // Per-collision convergence in the time-step factor c (issue 3, study c).
 //
-// Grows aggregates by monomers with the configured settings (default c and
+// Grows aggregates (by monomers, or by fragments from a library) with the configured settings (default c and
 // the settle criterion), and before every collision runs the same collision
 // (same state, same random stream: same speed, aim and start) also with c/2
 // and with 3c. The end states are compared with the configured-c result:
@@ -15,7 +15,7 @@
 //   build/release/bench/timestep_study --seeds 10 [--first-seed 1] [--set key=value ...]
 #include <cstdio>
 #include <cstdlib>
-#include <set>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -24,6 +24,7 @@
 #include "growth/collision.hpp"
 #include "growth/grow.hpp"
 #include "growth/rigid_motion.hpp"
+#include "io/library_file.hpp"
 #include "io/read_growth_config.hpp"
 
 using namespace dustagg;
@@ -77,8 +78,16 @@ int main(int argc, char** argv) try {
     cfg.set("growth.seed=" + std::to_string(seed));
     const io::GrowthConfig g = io::read_growth_config(cfg);
     cfg.reject_unknown();
-    if (g.plan.M != 1 || g.plan.mode != GrowthMode::collisions)
-      throw ConfigError("growth.M", std::to_string(g.plan.M), "the time-step study grows by monomer collisions");
+    if (g.plan.mode != GrowthMode::collisions)
+      throw ConfigError("growth.mode", to_string(g.plan.mode), "the time-step study grows by collisions");
+    std::optional<FragmentLibrary> library;
+    GrowthPlan plan = g.plan;
+    if (plan.M > 1) {
+      library = io::read_library(g.library_dir, g.engine.density);
+      if (plan.M > library->max_stage())
+        throw ConfigError("growth.M", std::to_string(plan.M), "is larger than the library's size");
+      plan.library = &*library;
+    }
     c_used = g.engine.c;
     EngineConfig e_half = g.engine, e_triple = g.engine;
     e_half.c *= 0.5;
@@ -87,13 +96,13 @@ int main(int argc, char** argv) try {
     const double factor = g.collision.connect_factor;
     GrowthCallbacks cb;
     cb.on_stage = [&](const GrowthState& st) {
-      if (st.projectiles_used >= g.plan.C) return;
+      if (st.projectiles_used >= plan.C) return;
       const std::uint32_t p = st.projectiles_used;
-      const Projectile proj = draw_projectile(g.plan, p);
+      const Projectile proj = draw_projectile(plan, p);
       SphereStore a = st.aggregate, b = st.aggregate, c = st.aggregate;
-      const CollisionRecord ra = collide(a, proj, g.engine, g.collision, g.plan.seed, p);
-      collide(b, proj, e_half, g.collision, g.plan.seed, p);
-      collide(c, proj, e_triple, g.collision, g.plan.seed, p);
+      const CollisionRecord ra = collide(a, proj, g.engine, g.collision, plan.seed, p, {}, plan.weld);
+      collide(b, proj, e_half, g.collision, plan.seed, p, {}, plan.weld);
+      collide(c, proj, e_triple, g.collision, plan.seed, p, {}, plan.weld);
       const double dh = non_rigid_displacement(a.pos, b.pos) / g.plan.radii.r0;
       const double dt = non_rigid_displacement(a.pos, c.pos) / g.plan.radii.r0;
       const std::size_t ch = contacts_differing(a, b, factor), ct = contacts_differing(a, c, factor);
@@ -102,7 +111,7 @@ int main(int argc, char** argv) try {
       std::printf("| %d | %u | %zu | %.3g | %.2e | %zu | %.2e | %zu |\n", seed, p, a.size(), ra.speed, dh, ch, dt, ct);
       std::fflush(stdout);
     };
-    grow(g.plan, g.engine, g.collision, cb);
+    grow(plan, g.engine, g.collision, cb);
   }
   std::printf("\nSummary (c = %g): collisions whose end state differs from the c result\n\n", c_used);
   std::printf("| comparison | collisions | displacement > 0.01 r0 | > 0.1 r0 | contact set differs |\n|---|---|---|---|---|\n");
