@@ -99,14 +99,9 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
   if (g.plan.mode != GrowthMode::collisions)
     throw ConfigError("growth.mode", to_string(g.plan.mode), "the settle study needs collisions");
 
-  std::optional<FragmentLibrary> library;
   GrowthPlan plan = g.plan;
-  if (plan.M > 1) {
-    library = io::read_library(g.library_dir, g.engine.density);
-    if (plan.M > library->max_stage())
-      throw ConfigError("growth.M", std::to_string(plan.M), "is larger than the library's size");
-    plan.library = &*library;
-  }
+  const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
+  if (library) plan.library = &*library;
   CollisionSettings settle = g.collision;
   settle.fixed_duration = false;
 

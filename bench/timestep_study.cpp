@@ -80,14 +80,9 @@ int main(int argc, char** argv) try {
     cfg.reject_unknown();
     if (g.plan.mode != GrowthMode::collisions)
       throw ConfigError("growth.mode", to_string(g.plan.mode), "the time-step study grows by collisions");
-    std::optional<FragmentLibrary> library;
     GrowthPlan plan = g.plan;
-    if (plan.M > 1) {
-      library = io::read_library(g.library_dir, g.engine.density);
-      if (plan.M > library->max_stage())
-        throw ConfigError("growth.M", std::to_string(plan.M), "is larger than the library's size");
-      plan.library = &*library;
-    }
+    const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
+    if (library) plan.library = &*library;
     c_used = g.engine.c;
     EngineConfig e_half = g.engine, e_triple = g.engine;
     e_half.c *= 0.5;

@@ -76,16 +76,9 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const std::string partial = g.output + ".partial";
   GrowthRunResult res;
 
-  std::optional<FragmentLibrary> library;
   GrowthPlan plan = g.plan;
-  if (plan.M > 1) {
-    library = io::read_library(g.library_dir, g.engine.density);
-    if (plan.M > library->max_stage())
-      throw ConfigError("growth.M", std::to_string(plan.M),
-                        "is larger than the library's size " + std::to_string(library->max_stage()) + " (" +
-                            g.library_dir + ")");
-    plan.library = &*library;
-  }
+  const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
+  if (library) plan.library = &*library;
 
   std::optional<GrowthState> resume;
   if (opt.resume) {

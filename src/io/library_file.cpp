@@ -73,4 +73,13 @@ FragmentLibrary read_library(const std::string& dir, double /*density*/) {
   return lib;
 }
 
+std::optional<FragmentLibrary> library_for(const GrowthPlan& plan, const std::string& dir, double density) {
+  if (plan.M <= 1) return std::nullopt;
+  FragmentLibrary lib = read_library(dir, density);
+  if (plan.M > lib.max_stage())
+    throw ConfigError("growth.M", std::to_string(plan.M),
+                      "is larger than the library's size " + std::to_string(lib.max_stage()) + " (" + dir + ")");
+  return lib;
+}
+
 }  // namespace dustagg::io

@@ -8,11 +8,13 @@
 //   DIR/aggregate_NNN.txt.json  its per-collision records
 // Aggregate files are written atomically when complete, so an interrupted
 // `dustagg library` run keeps every finished aggregate and resumes after them.
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
 
 #include "growth/fragment_library.hpp"
+#include "growth/grow.hpp"
 
 namespace dustagg::io {
 
@@ -22,5 +24,9 @@ void write_library_stages(const std::string& path, const LibraryAggregate& a, do
 // Reads a library directory; throws ConfigError (key growth.library) naming the
 // path if it is missing or holds no aggregate, AggregateFileError for bad files.
 FragmentLibrary read_library(const std::string& dir, double density);
+// The library a growth plan with M > 1 needs (nothing for monomers): read and
+// checked to hold fragments of M (ConfigError naming growth.M otherwise).
+// The caller keeps the result alive and points plan.library at it.
+std::optional<FragmentLibrary> library_for(const GrowthPlan& plan, const std::string& dir, double density);
 
 }  // namespace dustagg::io

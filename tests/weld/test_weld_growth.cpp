@@ -43,6 +43,17 @@ GrowthPlan weld_plan(std::uint32_t n, std::uint32_t m, std::uint64_t seed, Growt
   return p;
 }
 
+// Distance of sphere 0 (the monomer) from the centre of mass of the others (the fragment).
+double monomer_to_fragment(const SphereStore& s) {
+  Vec3 c{};
+  double m = 0.0;
+  for (std::size_t i = 1; i < s.size(); ++i) {
+    c += s.mass[i] * s.pos[i];
+    m += s.mass[i];
+  }
+  return norm(s.pos[0] - c / m);
+}
+
 // Largest relative change of a mutual distance between the spheres [first,
 // first + count) of `s` and the same spheres of projectile `p`.
 double worst_distance_change(const SphereStore& s, std::size_t first, const Projectile& p) {
@@ -148,15 +159,6 @@ TEST(WeldGrowth, WeldedAndBoundCopiesEndCloseAtLowSpeed) {
   EXPECT_LT(recs[0].speed, 3.0);
   EXPECT_EQ(recs[0].retries, 0u);
   EXPECT_EQ(recs[1].retries, 0u);
-  auto monomer_to_fragment = [](const SphereStore& s) {
-    Vec3 c{};
-    double m = 0.0;
-    for (std::size_t i = 1; i < s.size(); ++i) {
-      c += s.mass[i] * s.pos[i];
-      m += s.mass[i];
-    }
-    return norm(s.pos[0] - c / m);
-  };
   const double shape = non_rigid_displacement(results[0].pos, results[1].pos);
   const double place = std::abs(monomer_to_fragment(results[0]) - monomer_to_fragment(results[1]));
   RecordProperty("shape_rmsd_max_over_r0", std::to_string(shape / r0));
@@ -198,15 +200,6 @@ TEST(WeldGrowth, LowSpeedBoundCollisionIsConvergedInTheTimeStepAtTheDefault) {
     collide(results[half], frag, e, cs, 21, 1, {}, false);
     ASSERT_EQ(results[half].size(), 6u);
   }
-  auto monomer_to_fragment = [](const SphereStore& s) {
-    Vec3 c{};
-    double m = 0.0;
-    for (std::size_t i = 1; i < s.size(); ++i) {
-      c += s.mass[i] * s.pos[i];
-      m += s.mass[i];
-    }
-    return norm(s.pos[0] - c / m);
-  };
   const double shape = non_rigid_displacement(results[0].pos, results[1].pos);
   const double place = std::abs(monomer_to_fragment(results[0]) - monomer_to_fragment(results[1]));
   std::printf("c = %g vs c/2: max non-rigid displacement %.3g r0, monomer place %.3g r0\n", EngineConfig{}.c,
