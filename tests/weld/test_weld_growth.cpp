@@ -172,13 +172,15 @@ TEST(WeldGrowth, WeldedAndBoundCopiesEndCloseAtLowSpeed) {
 
 // The default time-step factor is converged for a collision like the one
 // above (a BOUND fragment of 5, at rest, hit at ~1.5 cm/s): halving c leaves
-// its outcome unchanged to 5e-3 r0 (same measures as above). This is the
-// case that rules out a larger default: with c >= 0.0175 the fragment's
-// kinetic sliding friction lets it restructure (its spheres end ~0.8 r0 from
-// the converged result, ~1.5 r0 after the full 5e-4 s), while c = 0.0025 ...
-// 0.015 all give the converged result, which is also the welded copy's
-// (results/validation/README.md, time-step factor). A default raised to 0.03
-// fails here (measured: 0.8 r0).
+// its outcome unchanged to 5e-3 r0 (same measures as above). The case is a
+// sensitive one, which is why it is here: c = 0.0025 ... 0.015 all give the
+// same result, which is also the welded copy's, while with c >= 0.0175 the
+// fragment restructures (its spheres end ~0.8 r0 from that result). So a
+// default raised to 0.03 fails here (measured: 0.8 r0). Collisions of bound
+// fragments are often this sensitive to any small change (timestep_study:
+// c/2 against c changes ~7% of them by more than 0.1 r0), so whether a
+// larger c is acceptable is an ensemble question (results/validation/README.md);
+// this test makes sure a change of the default does not go unnoticed.
 TEST(WeldGrowth, LowSpeedBoundCollisionIsConvergedInTheTimeStepAtTheDefault) {
   // the fragment of the scan: the same library grown with c = 0.03 (a fixed
   // initial condition; with the default-grown fragment the outcome happens
