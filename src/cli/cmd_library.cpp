@@ -13,6 +13,7 @@
 #include "core/rng.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/growth_records.hpp"
 #include "io/json_util.hpp"
 #include "io/library_file.hpp"
 
@@ -77,9 +78,24 @@ void run(const LibraryArgs& a) {
     opt.quiet = a.quiet;
     opt.config = to_json(cfg.resolved());
     const GrowthRunResult r = run_growth(gk, opt, true);
-    // the stage file is the library aggregate; the final state's sidecar holds its records
+    // the stage file is the library aggregate; its sidecar holds the final
+    // state's records and the structure metrics of every stage. The sidecar
+    // goes first: a stage file (what marks aggregate k as done) never lacks it.
+    nlohmann::ordered_json meta_k;
+    {
+      std::ifstream in(gk.output + ".json");
+      meta_k = nlohmann::ordered_json::parse(in);
+    }
+    auto stage_metrics = nlohmann::ordered_json::array();
+    for (const Projectile& st : r.stages.stages) {
+      SphereStore s;
+      for (std::size_t i = 0; i < st.size(); ++i) s.add(st.pos[i], st.radius[i], g.engine.density);
+      stage_metrics.push_back(io::metrics_json(s, g.engine.density));
+    }
+    meta_k["stage_metrics"] = std::move(stage_metrics);  // [M - 1]: the stage of M monomers
+    io::write_file_atomically(path + ".json", meta_k.dump(2) + "\n");
     io::write_library_stages(path, r.stages, g.engine.density);
-    fs::rename(gk.output + ".json", path + ".json");
+    fs::remove(gk.output + ".json");
     fs::remove(gk.output);
   }
 }

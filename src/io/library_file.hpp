@@ -5,7 +5,8 @@
 //       # stage x y z r m vx vy vz wx wy wz body
 //     stage M lists the first M spheres as they were right after the aggregate
 //     reached M monomers; numpy: a = numpy.loadtxt(f); a[a[:, 0] == M, 1:]
-//   DIR/aggregate_NNN.txt.json  its per-collision records
+//   DIR/aggregate_NNN.txt.json  its per-collision records and every stage's
+//                               structure metrics (stage_metrics[M - 1])
 // Aggregate files are written atomically when complete, so an interrupted
 // `dustagg library` run keeps every finished aggregate and resumes after them.
 #include <optional>

@@ -407,6 +407,17 @@ TEST(CliGrow, LibraryThenFragmentGrowth) {
     }
   }
   EXPECT_NE(L.aggregates[0].stages[2].radius, L.aggregates[1].stages[2].radius) << "both aggregates identical";
+  // every stage's structure metrics are in the aggregate's sidecar, those of
+  // the stage's own spheres: stage 1 is one sphere (a_eff = its radius, P_abc
+  // = 0 in the solid convention), and the last stage's equal the final state's
+  for (std::size_t k = 0; k < 2; ++k) {
+    const nlohmann::json j = read_json(io::library_aggregate_path(lib, k) + ".json");
+    ASSERT_EQ(j["stage_metrics"].size(), 3u);
+    for (std::size_t m = 0; m < 3; ++m) EXPECT_EQ(j["stage_metrics"][m]["N"], m + 1);
+    EXPECT_NEAR(j["stage_metrics"][0]["a_eff"].get<double>(), L.aggregates[k].stages[0].radius[0], 1e-12 * 1e-5);
+    EXPECT_NEAR(j["stage_metrics"][0]["P_abc"].get<double>(), 0.0, 1e-9);
+    EXPECT_EQ(j["stage_metrics"][2], j["metrics"]);
+  }
   // rerunning keeps the finished aggregates
   const std::string before = read_bytes(io::library_aggregate_path(lib, 0));
   r = run_dustagg("library " + lib + " --count 2 --size 3 --seed 5");
