@@ -8,8 +8,12 @@ prints a Markdown table: wall time, collisions, total steps, mean and median
 steps per collision, collisions that ran to max_time, mean particle-steps per
 second (sum over collisions of N x steps / wall).
 
+Aggregates grown elsewhere (e.g. the aggregates of a fragment library, which
+are grown the same way) are summarised with `--files A.txt B.txt ...`.
+
 Example (the recorded benchmark, results/growth_benchmark.md):
   scripts/growth_benchmark.py --sizes 30 100 300 --out /tmp/gbench
+  scripts/growth_benchmark.py --files lib/aggregate_001.txt
 """
 import argparse
 import json
@@ -23,14 +27,19 @@ def main():
     ap.add_argument("--sizes", type=int, nargs="+", default=[30, 100, 300])
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--set", nargs="*", default=[], help="overrides (key=value) for dustagg grow --set")
-    ap.add_argument("--out", required=True, help="directory for the grown aggregates")
+    ap.add_argument("--out", help="directory for the grown aggregates")
+    ap.add_argument("--files", nargs="*", default=[], help="summarise these grown aggregates instead (.txt; reads .txt.json)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
     args = ap.parse_args()
-    os.makedirs(args.out, exist_ok=True)
+    if not args.files and not args.out:
+        sys.exit("growth_benchmark: give --out DIR (to grow) or --files (to summarise)")
     rows = ["| N | wall [s] | wall [min] | collisions | total steps | mean steps/collision | median steps/collision "
             "| ran to max_time | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|"]
-    for n in args.sizes:
+    paths = list(args.files)
+    for n in ([] if args.files else args.sizes):
+        os.makedirs(args.out, exist_ok=True)
         path = os.path.join(args.out, f"N{n}_seed{args.seed}.txt")
+        paths.append(path)
         done = False
         if os.path.exists(path + ".json"):
             with open(path + ".json") as f:
@@ -40,6 +49,7 @@ def main():
             for o in args.set:
                 cmd += ["--set", o]
             subprocess.run(cmd, check=True)
+    for path in paths:
         with open(path + ".json") as f:
             j = json.load(f)
         cs = j["collisions"]
@@ -50,6 +60,7 @@ def main():
         psteps = sum((c["index"] + 1) * j["M"] * c["steps"] for c in cs)
         unsettled = sum(1 for c in cs if not c["settled"])
         wall = j["wall_time_s"]
+        n = j["N"]
         rows.append(f"| {n} | {wall:.0f} | {wall / 60:.1f} | {len(cs)} | {total:.3g} | {total / len(cs):.3g} | "
                     f"{median:.3g} | {unsettled} | {psteps / wall:.3g} |")
     print(f"Command: `{' '.join(sys.argv)}`\n")
