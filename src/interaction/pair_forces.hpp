@@ -162,8 +162,10 @@ void PairForces::row(std::uint32_t i, std::span<const std::uint32_t> partners, S
     const Vec3 f{fx[k], fy[k], fz[k]};
     fi += f;
     force[js[k]] -= f;
-    cidx[nc] = static_cast<std::uint32_t>(k);
-    nc += touch[k] != 0.0;
+    if constexpr (Contacts) {  // far rows hold no contacts: nothing to list
+      cidx[nc] = static_cast<std::uint32_t>(k);
+      nc += touch[k] != 0.0;
+    }
   }
   // pass 3: the full kernel for the few contacts, in partner order
   if constexpr (Contacts) {
