@@ -44,6 +44,7 @@
 #include "io/json_util.hpp"
 #include "io/library_file.hpp"
 #include "io/read_growth_config.hpp"
+#include "study_setup.hpp"
 
 using namespace dustagg;
 
@@ -89,19 +90,10 @@ Args parse(int argc, char** argv) {
 
 // One seed: the table rows, and the fixed-duration aggregate written to `path`.
 std::string run_seed(const Args& args, int seed, const std::string& path) {
-  Config cfg = args.config_file.empty() ? Config{} : Config::from_file(args.config_file);
-  for (const auto& s : args.sets) cfg.set(s);
-  cfg.set("growth.seed=" + std::to_string(seed));
-  cfg.set("collision.duration=\"fixed\"");
-  cfg.set("output.path=\"" + path + "\"");
-  const io::GrowthConfig g = io::read_growth_config(cfg);
-  cfg.reject_unknown();
-  if (g.plan.mode != GrowthMode::collisions)
-    throw ConfigError("growth.mode", to_string(g.plan.mode), "the settle study needs collisions");
-
-  GrowthPlan plan = g.plan;
-  const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
-  if (library) plan.library = &*library;
+  const auto su = bench::setup_study(args.config_file, args.sets, seed,
+                                     {"collision.duration=\"fixed\"", "output.path=\"" + path + "\""}, "settle study");
+  const io::GrowthConfig& g = su->g;
+  const GrowthPlan& plan = su->plan;
   CollisionSettings settle = g.collision;
   settle.fixed_duration = false;
 
@@ -158,7 +150,7 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
   j["M"] = plan.M;
   j["C"] = plan.C;
   j["wall_time_s"] = wall;
-  j["config"] = to_json(cfg.resolved());
+  j["config"] = to_json(su->cfg.resolved());
   auto recs = nlohmann::ordered_json::array();
   for (const auto& r : st.records) recs.push_back(io::to_json(r));
   j["collisions"] = recs;

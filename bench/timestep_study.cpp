@@ -26,6 +26,7 @@
 #include "growth/rigid_motion.hpp"
 #include "io/library_file.hpp"
 #include "io/read_growth_config.hpp"
+#include "study_setup.hpp"
 
 using namespace dustagg;
 
@@ -73,16 +74,9 @@ int main(int argc, char** argv) try {
   Tally half, triple;
   double c_used = 0.0;
   for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
-    Config cfg;
-    for (const auto& s : sets) cfg.set(s);
-    cfg.set("growth.seed=" + std::to_string(seed));
-    const io::GrowthConfig g = io::read_growth_config(cfg);
-    cfg.reject_unknown();
-    if (g.plan.mode != GrowthMode::collisions)
-      throw ConfigError("growth.mode", to_string(g.plan.mode), "the time-step study grows by collisions");
-    GrowthPlan plan = g.plan;
-    const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
-    if (library) plan.library = &*library;
+    const auto su = bench::setup_study("", sets, seed, {}, "time-step study");
+    const io::GrowthConfig& g = su->g;
+    const GrowthPlan& plan = su->plan;
     c_used = g.engine.c;
     EngineConfig e_half = g.engine, e_triple = g.engine;
     e_half.c *= 0.5;

@@ -9,6 +9,7 @@
 #include "growth/ballistic_sticking.hpp"
 #include "growth/connectivity.hpp"
 #include "growth/rigid_motion.hpp"
+#include "growth/settle_criterion.hpp"
 #include "growth/thermal_speed.hpp"
 #include "growth/welding.hpp"
 #include "integrator/engine.hpp"
@@ -96,31 +97,32 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
     const double e_bind = es.contact.cohesion
                               ? std::abs(vdw::potential(es.contact.h_min, r_ref, r_ref, es.contact.hamaker))
                               : 0.0;
-    const double threshold = settings.settle_energy * (e_coll + e_bind);
+    const double scale = e_coll + e_bind;
     const auto max_steps = static_cast<std::uint64_t>(std::ceil(settings.max_time / es.dt));
-    const auto window_steps = static_cast<std::uint64_t>(std::ceil(settings.settle_window / es.dt));
-    std::uint64_t calm_since = 0;
-    std::uint64_t last_signature = e.contact_signature();
-    bool settled = false;
+    const std::uint64_t start_signature = e.contact_signature();
+    SettleCriterion criterion(settings.settle_energy, SettleCriterion::window_steps(settings.settle_window, es.dt),
+                              start_signature);
     auto check = [&](const Engine& en) {
-      const double ratio = rigid_motion(en.spheres()).kinetic_internal_centres / threshold;
-      if (progress) progress(en.time(), en.steps(), en.contacts(), ratio);
-      if (settings.fixed_duration) return false;
-      const bool calm = en.contact_signature() == last_signature && ratio < 1.0;
-      last_signature = en.contact_signature();
-      if (!calm) calm_since = en.steps();
-      if (en.steps() - calm_since >= window_steps) {
-        settled = true;
-        return true;
-      }
-      return false;
+      CollisionCheck c;
+      c.attempt = attempt;
+      c.dt = es.dt;
+      c.start_signature = start_signature;
+      c.time = en.time();
+      c.steps = en.steps();
+      c.contacts = en.contacts();
+      c.signature = en.contact_signature();
+      c.internal_energy = rigid_motion(en.spheres()).kinetic_internal_centres;
+      c.energy_scale = scale;
+      c.spheres = &en.spheres();
+      if (progress) progress(c);
+      return !settings.fixed_duration && criterion.observe(c);
     };
     e.run(max_steps, settings.check_every, check);
     rec.simulated_time = e.time();
     rec.steps += e.steps();
     rec.dt = es.dt;
     rec.contacts = e.contacts();
-    rec.settled = settled;
+    rec.settled = !settings.fixed_duration && criterion.settled();
     if (connected_components(target, settings.connect_factor) == 1) break;
     if (static_cast<int>(attempt) >= settings.max_retries) {
       target = before;  // leave the caller's aggregate as it was

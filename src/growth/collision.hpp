@@ -40,6 +40,7 @@
 #include <functional>
 
 #include "growth/projectile.hpp"
+#include "growth/settle_criterion.hpp"
 #include "integrator/engine_config.hpp"
 #include "state/sphere_store.hpp"
 
@@ -73,8 +74,8 @@ struct CollisionRecord {
   double dt = 0.0;                // [s]
 };
 
-// Called every check with (engine time [s], steps, contacts, internal KE / threshold).
-using CollisionProgress = std::function<void(double, std::uint64_t, std::uint32_t, double)>;
+// Called at every settle check (settle_criterion.hpp), in fixed mode too.
+using CollisionProgress = std::function<void(const CollisionCheck&)>;
 
 // Appends the projectile to `target` (which ends re-centred) and returns the
 // record. Throws RuntimeFailure after max_retries failed attempts.

@@ -1,0 +1,293 @@
+// Settle criteria watched on the fixed-duration reference (issue 3, study a).
+//
+// Grows aggregates exactly as `dustagg grow --set collision.duration=fixed`
+// does and lets several settle criteria (settle_energy, settle_window pairs)
+// watch every collision run. A run stopped by a criterion is the same
+// trajectory as the fixed-duration run up to its stop (nothing in a check
+// changes the state), so the state at the check where a criterion would stop
+// *is* the end state of the run it would stop: one fixed-duration run measures
+// any number of criteria (settle_study measures one, by running it).
+// For every collision and criterion:
+//   - t_stop and steps up to it (the run to max_time if it never settles);
+//   - what still happened after it: the largest sphere displacement between
+//     the state at t_stop and the final state after removing the best-fit
+//     rigid motion (Kabsch), in r0, and contacts (d < connect_factor (ri+rj))
+//     made or broken; whether the state at t_stop is one connected piece.
+// And per collision, from snapshots every --snapshot-every seconds: t_struct,
+// the time after which the structure stayed final (every later snapshot within
+// 0.01 r0 of the final state, same contact set).
+// The fixed-duration aggregates are written as OUT/fixed_N<N>_M<M>_seedNNN.txt
+// (+ .json) for the ensemble study; the rows as OUT/criteria_<name>.csv, one per
+// seed; a seed whose files exist is skipped (an interrupted study resumes).
+// scripts/criteria_summary.py OUT summarises them.
+//
+//   build/release/bench/settle_criteria --out DIR --seeds S [--first-seed F]
+//       [--settle-until N0] [--criterion ENERGY,WINDOW ...] [--snapshot-every DT]
+//       [--set key=value ...] [CONFIG.toml]
+// Without --criterion: settle_energy 1e-6, 1e-7, 1e-8, 1e-9 x window 2e-6,
+// 1e-5, 5e-5 s. --settle-until N0 as in settle_study (first N0 monomers by the
+// configured criterion, not compared; files OUT/fromN0_...).
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/error.hpp"
+#include "growth/collision.hpp"
+#include "growth/connectivity.hpp"
+#include "growth/grow.hpp"
+#include "growth/rigid_motion.hpp"
+#include "growth/settle_criterion.hpp"
+#include "io/aggregate_file.hpp"
+#include "io/atomic_file.hpp"
+#include "io/growth_records.hpp"
+#include "io/json_util.hpp"
+#include "study_setup.hpp"
+
+using namespace dustagg;
+
+namespace {
+
+using ContactSet = std::set<std::pair<std::size_t, std::size_t>>;
+
+ContactSet contact_set(const std::vector<Vec3>& pos, const std::vector<double>& radius, double factor) {
+  ContactSet c;
+  for (std::size_t i = 0; i < pos.size(); ++i)
+    for (std::size_t j = i + 1; j < pos.size(); ++j) {
+      const double lim = factor * (radius[i] + radius[j]);
+      if (norm2(pos[j] - pos[i]) < lim * lim) c.insert({i, j});
+    }
+  return c;
+}
+
+struct CriterionSpec {
+  double energy = 0.0, window = 0.0;
+};
+
+struct Args {
+  std::string out, config_file;
+  int seeds = 1, first_seed = 1;
+  std::uint32_t settle_until = 0;
+  double snapshot_every = 1e-6;
+  std::vector<CriterionSpec> criteria;
+  std::vector<std::string> sets;
+};
+
+double parse_number(const std::string& key, const std::string& text) {
+  char* end = nullptr;
+  const double v = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !(v > 0.0)) throw ConfigError(key, text, "must be a positive number");
+  return v;
+}
+
+Args parse(int argc, char** argv) {
+  Args a;
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
+      return argv[++i];
+    };
+    if (s == "--out") a.out = value();
+    else if (s == "--seeds") a.seeds = std::atoi(value().c_str());
+    else if (s == "--first-seed") a.first_seed = std::atoi(value().c_str());
+    else if (s == "--set") a.sets.push_back(value());
+    else if (s == "--settle-until") a.settle_until = static_cast<std::uint32_t>(std::atoi(value().c_str()));
+    else if (s == "--snapshot-every") a.snapshot_every = parse_number(s, value());
+    else if (s == "--criterion") {
+      const std::string v = value();
+      const auto comma = v.find(',');
+      if (comma == std::string::npos) throw ConfigError(s, v, "ENERGY,WINDOW (settle_energy [-], settle_window [s])");
+      a.criteria.push_back({parse_number(s + " energy", v.substr(0, comma)), parse_number(s + " window", v.substr(comma + 1))});
+    } else if (!s.empty() && s[0] != '-') a.config_file = s;
+    else
+      throw ConfigError("argument", s,
+                        "--out DIR, --seeds S, --first-seed F, --settle-until N0, --criterion E,W, --snapshot-every DT, "
+                        "--set key=value, CONFIG.toml");
+  }
+  if (a.out.empty()) throw ConfigError("--out", "(missing)", "a directory for the grown aggregates");
+  if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
+  if (a.criteria.empty())
+    for (double e : {1e-6, 1e-7, 1e-8, 1e-9})
+      for (double w : {2e-6, 1e-5, 5e-5}) a.criteria.push_back({e, w});
+  return a;
+}
+
+// What the criteria and the snapshots saw of the last attempt of one collision.
+class Watcher {
+ public:
+  Watcher(const std::vector<CriterionSpec>& specs, double snapshot_every) : specs_(specs), every_(snapshot_every) {}
+
+  void operator()(const CollisionCheck& c) {
+    if (!started_ || c.attempt != attempt_) start(c);
+    const SphereStore& s = *c.spheres;
+    for (std::size_t k = 0; k < specs_.size(); ++k) {
+      if (stops_[k]) continue;
+      if (criteria_[k].observe(c)) stops_[k] = Stop{c.time, c.steps, s.pos, is_connected(s, 1.01)};
+    }
+    if (c.time >= next_snapshot_) {
+      snapshots_.push_back({c.time, s.pos});
+      next_snapshot_ = c.time + every_;
+    }
+  }
+
+  struct Stop {
+    double time;
+    std::uint64_t steps;
+    std::vector<Vec3> pos;
+    bool connected;
+  };
+  struct Snapshot {
+    double time;
+    std::vector<Vec3> pos;
+  };
+  const std::vector<std::optional<Stop>>& stops() const { return stops_; }
+  const std::vector<Snapshot>& snapshots() const { return snapshots_; }
+
+ private:
+  void start(const CollisionCheck& c) {
+    started_ = true;
+    attempt_ = c.attempt;
+    criteria_.clear();
+    for (const auto& sp : specs_)
+      criteria_.emplace_back(sp.energy, SettleCriterion::window_steps(sp.window, c.dt), c.start_signature);
+    stops_.assign(specs_.size(), std::nullopt);
+    snapshots_.clear();
+    next_snapshot_ = 0.0;
+  }
+
+  std::vector<CriterionSpec> specs_;
+  double every_;
+  bool started_ = false;
+  std::uint32_t attempt_ = 0;
+  std::vector<SettleCriterion> criteria_;
+  std::vector<std::optional<Stop>> stops_;
+  std::vector<Snapshot> snapshots_;
+  double next_snapshot_ = 0.0;
+};
+
+// One seed: the CSV rows, and the fixed-duration aggregate written to `path`.
+std::string run_seed(const Args& args, int seed, const std::string& path) {
+  const auto su = bench::setup_study(args.config_file, args.sets, seed,
+                                     {"collision.duration=\"fixed\"", "output.path=\"" + path + "\""}, "settle criteria study");
+  const GrowthPlan& plan = su->plan;
+  const io::GrowthConfig& g = su->g;
+  const double r0 = plan.radii.r0, factor = g.collision.connect_factor;
+
+  std::ostringstream rows;
+  std::optional<Watcher> watcher;
+  GrowthCallbacks cb;
+  cb.on_progress = [&](const CollisionCheck& c) {
+    if (watcher) (*watcher)(c);
+  };
+  cb.on_stage = [&](const GrowthState& st) {
+    if (watcher && !st.records.empty()) {
+      const CollisionRecord& rec = st.records.back();
+      const SphereStore& fin = st.aggregate;
+      const ContactSet fin_c = contact_set(fin.pos, fin.radius, factor);
+      // t_struct: from the last snapshot back, while the structure is final
+      double t_struct = g.collision.max_time;
+      const auto& snaps = watcher->snapshots();
+      for (std::size_t k = snaps.size(); k-- > 0;) {
+        const bool final = non_rigid_displacement(snaps[k].pos, fin.pos) < 0.01 * r0 &&
+                           contact_set(snaps[k].pos, fin.radius, factor) == fin_c;
+        if (!final) break;
+        t_struct = snaps[k].time;
+      }
+      for (std::size_t k = 0; k < args.criteria.size(); ++k) {
+        const auto& stop = watcher->stops()[k];
+        double t_stop = rec.simulated_time, disp = 0.0;
+        std::uint64_t steps = rec.steps;  // the fixed run's steps (all attempts)
+        std::size_t made = 0, broken = 0;
+        bool connected = true;
+        if (stop) {
+          t_stop = stop->time;
+          steps = rec.steps - (static_cast<std::uint64_t>(std::llround(rec.simulated_time / rec.dt)) - stop->steps);
+          disp = non_rigid_displacement(stop->pos, fin.pos) / r0;
+          const ContactSet sc = contact_set(stop->pos, fin.radius, factor);
+          for (const auto& c : fin_c) made += sc.count(c) == 0;
+          for (const auto& c : sc) broken += fin_c.count(c) == 0;
+          connected = stop->connected;
+        }
+        char line[512];
+        std::snprintf(line, sizeof line, "%d,%u,%zu,%.6g,%.6g,%llu,%u,%.6g,%g,%g,%d,%.6g,%llu,%.6g,%zu,%zu,%d\n", seed,
+                      rec.index, fin.size(), rec.speed, rec.dt, static_cast<unsigned long long>(rec.steps), rec.retries,
+                      t_struct, args.criteria[k].energy, args.criteria[k].window, stop ? 1 : 0, t_stop,
+                      static_cast<unsigned long long>(steps), disp, made, broken, connected ? 1 : 0);
+        rows << line;
+      }
+      std::fprintf(stderr, "[settle_criteria seed %d] collision %u N=%zu v=%.3g cm/s t_struct=%.3g s\n", seed, rec.index,
+                   fin.size(), rec.speed, t_struct);
+    }
+    watcher.emplace(args.criteria, args.snapshot_every);  // for the next collision
+  };
+  const auto t0 = std::chrono::steady_clock::now();
+  std::optional<GrowthState> start;
+  if (args.settle_until > 0) {
+    if (args.settle_until % plan.M != 0 || args.settle_until >= plan.N)
+      throw ConfigError("--settle-until", std::to_string(args.settle_until),
+                        "must be a multiple of growth.M and smaller than growth.N");
+    GrowthPlan first = plan;
+    first.C = args.settle_until / plan.M;
+    first.N = first.C * plan.M;
+    CollisionSettings settle = g.collision;
+    settle.fixed_duration = false;
+    start = grow(first, g.engine, settle);
+    watcher.emplace(args.criteria, args.snapshot_every);
+  }
+  const GrowthState st = grow(plan, g.engine, g.collision, cb, std::move(start));
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  nlohmann::ordered_json j;
+  j["program"] = "dustagg settle_criteria (fixed-duration growth watched by settle criteria)";
+  j["complete"] = true;
+  j["settle_until"] = args.settle_until;
+  j["seed"] = plan.seed;
+  j["N"] = plan.N;
+  j["M"] = plan.M;
+  j["C"] = plan.C;
+  j["wall_time_s"] = wall;
+  j["config"] = to_json(su->cfg.resolved());
+  auto recs = nlohmann::ordered_json::array();
+  for (const auto& r : st.records) recs.push_back(io::to_json(r));
+  j["collisions"] = recs;
+  j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
+  io::write_aggregate(path, st.aggregate, j);
+  return rows.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  const Args args = parse(argc, argv);
+  std::filesystem::create_directories(args.out);
+  Config probe = args.config_file.empty() ? Config{} : Config::from_file(args.config_file);
+  for (const auto& s : args.sets) probe.set(s);
+  const io::GrowthConfig pg = io::read_growth_config(probe);
+  const std::string header =
+      "seed,collision,n_after,speed,dt,steps_fixed,retries,t_struct,settle_energy,settle_window,stopped,t_stop,"
+      "steps_stop,disp_r0,made,broken,connected\n";
+  for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
+    char name[64];
+    std::snprintf(name, sizeof name, "seed%03d", seed);
+    const std::string prefix = (args.settle_until > 0 ? "from" + std::to_string(args.settle_until) + "_" : "fixed_") +
+                               "N" + std::to_string(pg.plan.N) + "_M" + std::to_string(pg.plan.M) + "_";
+    const std::string path = args.out + "/" + prefix + name + ".txt";
+    const std::string rows_path = args.out + "/criteria_" + prefix + name + ".csv";
+    if (std::filesystem::exists(path + ".json") && std::filesystem::exists(rows_path)) {
+      std::fprintf(stderr, "[settle_criteria] seed %d done before (%s)\n", seed, rows_path.c_str());
+      continue;
+    }
+    io::write_file_atomically(rows_path, header + run_seed(args, seed, path));
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::fprintf(stderr, "settle_criteria: %s\n", e.what());
+  return 1;
+}

@@ -1,0 +1,67 @@
+#!/usr/bin/python3
+"""Summarise bench/settle_criteria output: one Markdown row per settle criterion.
+
+    scripts/criteria_summary.py DIR [DIR ...] [--pattern 'criteria_fixed_N10_*.csv'] [--seeds 1-30]
+
+For every (settle_energy, settle_window) pair over all collisions of the CSV
+files: how many runs it stops before 5e-4 s, what still happens after its stop
+(largest non-rigid displacement to the final state in r0: median, 90th
+percentile, max; fractions beyond 0.01 and 0.1 r0; collisions whose contact
+set changes; contacts made / broken; stops whose state is not one connected
+piece), how many stops come before the structure is final (t_stop < t_struct,
+the time after which the fixed run's structure stayed within 0.01 r0 of final
+with the final contact set), and the cost: steps saved against the fixed
+duration and the mean t_stop.
+"""
+import argparse
+import glob
+import os
+import sys
+
+import numpy as np
+
+
+def seed_range(text):
+    a, _, b = text.partition("-")
+    return set(range(int(a), int(b or a) + 1))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("dirs", nargs="+")
+    ap.add_argument("--pattern", default="criteria_*.csv")
+    ap.add_argument("--seeds", type=seed_range, default=None, help="e.g. 1-30")
+    args = ap.parse_args()
+    files = sorted(f for d in args.dirs for f in glob.glob(os.path.join(d, args.pattern)))
+    if not files:
+        sys.exit(f"criteria_summary: no files {args.pattern} in {args.dirs}")
+    data = [np.genfromtxt(f, delimiter=",", names=True, ndmin=1) for f in files]
+    rows = np.concatenate(data)
+    if args.seeds is not None:
+        rows = rows[np.isin(rows["seed"].astype(int), sorted(args.seeds))]
+    crit = sorted({(float(e), float(w)) for e, w in zip(rows["settle_energy"], rows["settle_window"])},
+                  key=lambda c: (-c[0], c[1]))
+    n_seeds = len(set(rows["seed"].astype(int)))
+    print(f"{len(files)} files, {n_seeds} seeds, N after {int(rows['n_after'].min())}-{int(rows['n_after'].max())}\n")
+    print("| settle_energy | settle_window [s] | collisions | stopped early | displacement median [r0] | 90th pct | max "
+          "| > 0.01 r0 | > 0.1 r0 | contacts changed | made / broken | not connected at stop | stopped before t_struct "
+          "| mean t_stop [s] | steps saved (fixed / criterion) |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for e, w in crit:
+        r = rows[(rows["settle_energy"] == e) & (rows["settle_window"] == w)]
+        d = r["disp_r0"]
+        changed = (r["made"] + r["broken"]) > 0
+        before = (r["stopped"] == 1) & (r["t_stop"] < r["t_struct"])
+        print(f"| {e:g} | {w:g} | {len(r)} | {int(r['stopped'].sum())} | {np.median(d):.1e} | "
+              f"{np.percentile(d, 90):.1e} | {d.max():.1e} | {np.mean(d > 0.01):.3f} | {np.mean(d > 0.1):.3f} | "
+              f"{int(changed.sum())} ({np.mean(changed):.3f}) | {int(r['made'].sum())} / {int(r['broken'].sum())} | "
+              f"{int((r['connected'] == 0).sum())} | {int(before.sum())} ({np.mean(before):.3f}) | "
+              f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.0f}x |")
+    one = rows[(rows["settle_energy"] == crit[0][0]) & (rows["settle_window"] == crit[0][1])]
+    ts = one["t_struct"]
+    print(f"\nt_struct (fixed runs, {len(ts)} collisions): median {np.median(ts):.2e} s, 90th pct "
+          f"{np.percentile(ts, 90):.2e} s, max {ts.max():.2e} s; > 1e-4 s: {int((ts > 1e-4).sum())}")
+
+
+if __name__ == "__main__":
+    main()
