@@ -90,6 +90,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                    resume->projectiles_used, plan.C);
   }
 
+  const double first_projectile = resume ? resume->projectiles_used : 1.0;  // ETA: from this run's own pace
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -97,8 +98,10 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     if (st.projectiles_used < plan.C) io::write_aggregate(partial, st.aggregate, metadata(g, opt, st, wall, false));
     if (opt.quiet || st.records.empty()) return;
     const CollisionRecord& r = st.records.back();
-    const double done = static_cast<double>(st.projectiles_used - 1), todo = static_cast<double>(plan.C - 1);
-    const double eta = done > 0 ? wall / done * (todo - done) : 0.0;
+    // cost of a collision ~ spheres in it: projectiles p < P weigh sum p (in M units)
+    const auto work = [](double p) { return 0.5 * p * (p + 1.0); };
+    const double done = work(st.projectiles_used) - work(first_projectile), todo = work(plan.C) - work(st.projectiles_used);
+    const double eta = done > 0 ? wall / done * todo : 0.0;
     if (plan.mode == GrowthMode::sticking)
       std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index, plan.C - 1,
                    st.aggregate.size(), r.misses, wall);
