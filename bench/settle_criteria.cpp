@@ -11,8 +11,13 @@
 //   - t_stop and steps up to it (the run to max_time if it never settles);
 //   - what still happened after it: the largest sphere displacement between
 //     the state at t_stop and the final state after removing the best-fit
-//     rigid motion (Kabsch), in r0, and contacts (d < connect_factor (ri+rj))
-//     made or broken; whether the state at t_stop is one connected piece.
+//     rigid motion (Kabsch), in r0; contacts (d < connect_factor (ri+rj))
+//     made or broken; touching pairs (d < ri + rj, what the coordination
+//     number counts) made or broken; whether the state at t_stop is one
+//     connected piece.
+// For the first criterion, every pair touching at the end but not at its stop
+// (OUT/late_touch_<name>.csv): its gap / (ri + rj) at the stop, 1e-5, 3e-5 and
+// 1e-4 s later and at the end, and t_touch, from when on it touched.
 // And per collision, from snapshots every --snapshot-every seconds: t_struct,
 // the time after which the structure stayed final (every later snapshot within
 // 0.01 r0 of the final state, same contact set).
@@ -172,15 +177,16 @@ class Watcher {
   double next_snapshot_ = 0.0;
 };
 
-// One seed: the CSV rows, and the fixed-duration aggregate written to `path`.
-std::string run_seed(const Args& args, int seed, const std::string& path) {
+// One seed: the CSV rows (criteria, late touching pairs), and the
+// fixed-duration aggregate written to `path`.
+std::pair<std::string, std::string> run_seed(const Args& args, int seed, const std::string& path) {
   const auto su = bench::setup_study(args.config_file, args.sets, seed,
                                      {"collision.duration=\"fixed\"", "output.path=\"" + path + "\""}, "settle criteria study");
   const GrowthPlan& plan = su->plan;
   const io::GrowthConfig& g = su->g;
   const double r0 = plan.radii.r0, factor = g.collision.connect_factor;
 
-  std::ostringstream rows;
+  std::ostringstream rows, late;
   std::optional<Watcher> watcher;
   GrowthCallbacks cb;
   cb.on_progress = [&](const CollisionCheck& c) {
@@ -191,6 +197,7 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
       const CollisionRecord& rec = st.records.back();
       const SphereStore& fin = st.aggregate;
       const ContactSet fin_c = contact_set(fin.pos, fin.radius, factor);
+      const ContactSet fin_touch = contact_set(fin.pos, fin.radius, 1.0);  // d < ri + rj: the coordination metric's
       // t_struct: from the last snapshot back, while the structure is final
       double t_struct = g.collision.max_time;
       const auto& snaps = watcher->snapshots();
@@ -204,7 +211,7 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
         const auto& stop = watcher->stops()[k];
         double t_stop = rec.simulated_time, disp = 0.0;
         std::uint64_t steps = rec.steps;  // the fixed run's steps (all attempts)
-        std::size_t made = 0, broken = 0;
+        std::size_t made = 0, broken = 0, touch_made = 0, touch_broken = 0;
         bool connected = true;
         if (stop) {
           t_stop = stop->time;
@@ -214,13 +221,38 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
           for (const auto& c : fin_c) made += sc.count(c) == 0;
           for (const auto& c : sc) broken += fin_c.count(c) == 0;
           connected = stop->connected;
+          const ContactSet st_touch = contact_set(stop->pos, fin.radius, 1.0);
+          for (const auto& c : fin_touch) touch_made += st_touch.count(c) == 0;
+          for (const auto& c : st_touch) touch_broken += fin_touch.count(c) == 0;
         }
         char line[512];
-        std::snprintf(line, sizeof line, "%d,%u,%zu,%.6g,%.6g,%llu,%u,%.6g,%g,%g,%d,%.6g,%llu,%.6g,%zu,%zu,%d\n", seed,
+        std::snprintf(line, sizeof line, "%d,%u,%zu,%.6g,%.6g,%llu,%u,%.6g,%g,%g,%d,%.6g,%llu,%.6g,%zu,%zu,%zu,%zu,%d\n", seed,
                       rec.index, fin.size(), rec.speed, rec.dt, static_cast<unsigned long long>(rec.steps), rec.retries,
                       t_struct, args.criteria[k].energy, args.criteria[k].window, stop ? 1 : 0, t_stop,
-                      static_cast<unsigned long long>(steps), disp, made, broken, connected ? 1 : 0);
+                      static_cast<unsigned long long>(steps), disp, made, broken, touch_made, touch_broken,
+                      connected ? 1 : 0);
         rows << line;
+      }
+      // the first criterion's late touching pairs: how their gaps closed in the fixed run
+      if (const auto& stop0 = watcher->stops()[0]) {
+        const ContactSet st_touch = contact_set(stop0->pos, fin.radius, 1.0);
+        for (const auto& [i, j] : fin_touch) {
+          if (st_touch.count({i, j})) continue;
+          const double sr = fin.radius[i] + fin.radius[j];
+          auto gap = [&](const std::vector<Vec3>& x) { return (norm(x[j] - x[i]) - sr) / sr; };
+          auto gap_at = [&](double t) {  // first snapshot at or after t (the final state if none)
+            for (const auto& sn : snaps)
+              if (sn.time >= t) return gap(sn.pos);
+            return gap(fin.pos);
+          };
+          double t_touch = rec.simulated_time;
+          for (std::size_t k = snaps.size(); k-- > 0 && gap(snaps[k].pos) < 0.0;) t_touch = snaps[k].time;
+          char line[256];
+          std::snprintf(line, sizeof line, "%d,%u,%zu,%zu,%.6g,%.4e,%.4e,%.4e,%.4e,%.4e,%.6g\n", seed, rec.index, i, j,
+                        stop0->time, gap(stop0->pos), gap_at(stop0->time + 1e-5), gap_at(stop0->time + 3e-5),
+                        gap_at(stop0->time + 1e-4), gap(fin.pos), t_touch);
+          late << line;
+        }
       }
       std::fprintf(stderr, "[settle_criteria seed %d] collision %u N=%zu v=%.3g cm/s t_struct=%.3g s\n", seed, rec.index,
                    fin.size(), rec.speed, t_struct);
@@ -259,7 +291,7 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
   j["collisions"] = recs;
   j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
   io::write_aggregate(path, st.aggregate, j);
-  return rows.str();
+  return {rows.str(), late.str()};
 }
 
 }  // namespace
@@ -272,7 +304,7 @@ int main(int argc, char** argv) try {
   const io::GrowthConfig pg = io::read_growth_config(probe);
   const std::string header =
       "seed,collision,n_after,speed,dt,steps_fixed,retries,t_struct,settle_energy,settle_window,stopped,t_stop,"
-      "steps_stop,disp_r0,made,broken,connected\n";
+      "steps_stop,disp_r0,made,broken,touch_made,touch_broken,connected\n";
   for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
     char name[64];
     std::snprintf(name, sizeof name, "seed%03d", seed);
@@ -284,7 +316,11 @@ int main(int argc, char** argv) try {
       std::fprintf(stderr, "[settle_criteria] seed %d done before (%s)\n", seed, rows_path.c_str());
       continue;
     }
-    io::write_file_atomically(rows_path, header + run_seed(args, seed, path));
+    const auto [rows, late] = run_seed(args, seed, path);
+    io::write_file_atomically(args.out + "/late_touch_" + prefix + name + ".csv",
+                              "seed,collision,i,j,t_stop,gap_stop,gap_stop_1e-5,gap_stop_3e-5,gap_stop_1e-4,gap_final,"
+                              "t_touch\n" + late);
+    io::write_file_atomically(rows_path, header + rows);
   }
   return 0;
 } catch (const std::exception& e) {

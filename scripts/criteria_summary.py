@@ -7,7 +7,8 @@ For every (settle_energy, settle_window) pair over all collisions of the CSV
 files: how many runs it stops before 5e-4 s, what still happens after its stop
 (largest non-rigid displacement to the final state in r0: median, 90th
 percentile, max; fractions beyond 0.01 and 0.1 r0; collisions whose contact
-set changes; contacts made / broken; stops whose state is not one connected
+set (d < 1.01 (ri + rj)) changes; contacts made / broken; touching pairs
+(d < ri + rj, what the coordination number counts) made / broken; stops whose state is not one connected
 piece), how many stops come before the structure is final (t_stop < t_struct,
 the time after which the fixed run's structure stayed within 0.01 r0 of final
 with the final contact set), and the cost: steps saved against the fixed
@@ -44,9 +45,10 @@ def main():
     n_seeds = len(set(rows["seed"].astype(int)))
     print(f"{len(files)} files, {n_seeds} seeds, N after {int(rows['n_after'].min())}-{int(rows['n_after'].max())}\n")
     print("| settle_energy | settle_window [s] | collisions | stopped early | displacement median [r0] | 90th pct | max "
-          "| > 0.01 r0 | > 0.1 r0 | contacts changed | made / broken | not connected at stop | stopped before t_struct "
+          "| > 0.01 r0 | > 0.1 r0 | contacts changed | made / broken | touching pairs made / broken "
+          "| not connected at stop | stopped before t_struct "
           "| mean t_stop [s] | steps saved (fixed / criterion) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for e, w in crit:
         r = rows[(rows["settle_energy"] == e) & (rows["settle_window"] == w)]
         d = r["disp_r0"]
@@ -55,6 +57,7 @@ def main():
         print(f"| {e:g} | {w:g} | {len(r)} | {int(r['stopped'].sum())} | {np.median(d):.1e} | "
               f"{np.percentile(d, 90):.1e} | {d.max():.1e} | {np.mean(d > 0.01):.3f} | {np.mean(d > 0.1):.3f} | "
               f"{int(changed.sum())} ({np.mean(changed):.3f}) | {int(r['made'].sum())} / {int(r['broken'].sum())} | "
+              f"{int(r['touch_made'].sum())} / {int(r['touch_broken'].sum())} | "
               f"{int((r['connected'] == 0).sum())} | {int(before.sum())} ({np.mean(before):.3f}) | "
               f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.0f}x |")
     one = rows[(rows["settle_energy"] == crit[0][0]) & (rows["settle_window"] == crit[0][1])]
