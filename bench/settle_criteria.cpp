@@ -2,7 +2,7 @@
 //
 // Grows aggregates exactly as `dustagg grow --set collision.duration=fixed`
 // does and lets several settle criteria (settle_energy, settle_window pairs)
-// watch every collision run. A run stopped by a criterion is the same
+// watch every collision run (settle_criterion.hpp; near_gap too). A run stopped by a criterion is the same
 // trajectory as the fixed-duration run up to its stop (nothing in a check
 // changes the state), so the state at the check where a criterion would stop
 // *is* the end state of the run it would stop: one fixed-duration run measures
@@ -27,10 +27,10 @@
 // scripts/criteria_summary.py OUT summarises them.
 //
 //   build/release/bench/settle_criteria --out DIR --seeds S [--first-seed F]
-//       [--settle-until N0] [--criterion ENERGY,WINDOW ...] [--snapshot-every DT]
+//       [--settle-until N0] [--criterion ENERGY,WINDOW[,NEAR_GAP] ...] [--snapshot-every DT]
 //       [--set key=value ...] [CONFIG.toml]
-// Without --criterion: settle_energy 1e-6, 1e-7, 1e-8, 1e-9 x window 2e-6,
-// 1e-5, 5e-5 s. --settle-until N0 as in settle_study (first N0 monomers by the
+// Without --criterion: settle_energy 1e-6, 1e-8, 1e-9, 1e-10 x window 2e-6,
+// 1e-5, 5e-5 s x near_gap 0, 0.01 (settle_criterion.hpp). --settle-until N0 as in settle_study (first N0 monomers by the
 // configured criterion, not compared; files OUT/fromN0_...).
 #include <chrono>
 #include <cstdio>
@@ -71,9 +71,7 @@ ContactSet contact_set(const std::vector<Vec3>& pos, const std::vector<double>& 
   return c;
 }
 
-struct CriterionSpec {
-  double energy = 0.0, window = 0.0;
-};
+using CriterionSpec = SettleParams;
 
 struct Args {
   std::string out, config_file;
@@ -106,10 +104,16 @@ Args parse(int argc, char** argv) {
     else if (s == "--settle-until") a.settle_until = static_cast<std::uint32_t>(std::atoi(value().c_str()));
     else if (s == "--snapshot-every") a.snapshot_every = parse_number(s, value());
     else if (s == "--criterion") {
-      const std::string v = value();
-      const auto comma = v.find(',');
-      if (comma == std::string::npos) throw ConfigError(s, v, "ENERGY,WINDOW (settle_energy [-], settle_window [s])");
-      a.criteria.push_back({parse_number(s + " energy", v.substr(0, comma)), parse_number(s + " window", v.substr(comma + 1))});
+      const std::string v = value();  // ENERGY,WINDOW[,NEAR_GAP]
+      const auto c1 = v.find(',');
+      if (c1 == std::string::npos)
+        throw ConfigError(s, v, "ENERGY,WINDOW[,NEAR_GAP] (settle_energy [-], settle_window [s], near_gap [-])");
+      const auto c2 = v.find(',', c1 + 1);
+      CriterionSpec c;
+      c.energy = parse_number(s + " energy", v.substr(0, c1));
+      c.window = parse_number(s + " window", v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1));
+      if (c2 != std::string::npos) c.near_gap = parse_number(s + " near_gap", v.substr(c2 + 1));
+      a.criteria.push_back(c);
     } else if (!s.empty() && s[0] != '-') a.config_file = s;
     else
       throw ConfigError("argument", s,
@@ -119,8 +123,9 @@ Args parse(int argc, char** argv) {
   if (a.out.empty()) throw ConfigError("--out", "(missing)", "a directory for the grown aggregates");
   if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
   if (a.criteria.empty())
-    for (double e : {1e-6, 1e-7, 1e-8, 1e-9})
-      for (double w : {2e-6, 1e-5, 5e-5}) a.criteria.push_back({e, w});
+    for (double g : {0.0, 0.01})
+      for (double e : {1e-6, 1e-8, 1e-9, 1e-10})
+        for (double w : {2e-6, 1e-5, 5e-5}) a.criteria.push_back({e, w, g});
   return a;
 }
 
@@ -161,7 +166,7 @@ class Watcher {
     attempt_ = c.attempt;
     criteria_.clear();
     for (const auto& sp : specs_)
-      criteria_.emplace_back(sp.energy, SettleCriterion::window_steps(sp.window, c.dt), c.start_signature);
+      criteria_.emplace_back(sp, c.dt, c.max_steps, c.start_signature);
     stops_.assign(specs_.size(), std::nullopt);
     snapshots_.clear();
     next_snapshot_ = 0.0;
@@ -226,9 +231,9 @@ std::pair<std::string, std::string> run_seed(const Args& args, int seed, const s
           for (const auto& c : st_touch) touch_broken += fin_touch.count(c) == 0;
         }
         char line[512];
-        std::snprintf(line, sizeof line, "%d,%u,%zu,%.6g,%.6g,%llu,%u,%.6g,%g,%g,%d,%.6g,%llu,%.6g,%zu,%zu,%zu,%zu,%d\n", seed,
+        std::snprintf(line, sizeof line, "%d,%u,%zu,%.6g,%.6g,%llu,%u,%.6g,%g,%g,%g,%d,%.6g,%llu,%.6g,%zu,%zu,%zu,%zu,%d\n", seed,
                       rec.index, fin.size(), rec.speed, rec.dt, static_cast<unsigned long long>(rec.steps), rec.retries,
-                      t_struct, args.criteria[k].energy, args.criteria[k].window, stop ? 1 : 0, t_stop,
+                      t_struct, args.criteria[k].energy, args.criteria[k].window, args.criteria[k].near_gap, stop ? 1 : 0, t_stop,
                       static_cast<unsigned long long>(steps), disp, made, broken, touch_made, touch_broken,
                       connected ? 1 : 0);
         rows << line;
@@ -303,7 +308,7 @@ int main(int argc, char** argv) try {
   for (const auto& s : args.sets) probe.set(s);
   const io::GrowthConfig pg = io::read_growth_config(probe);
   const std::string header =
-      "seed,collision,n_after,speed,dt,steps_fixed,retries,t_struct,settle_energy,settle_window,stopped,t_stop,"
+      "seed,collision,n_after,speed,dt,steps_fixed,retries,t_struct,settle_energy,settle_window,near_gap,stopped,t_stop,"
       "steps_stop,disp_r0,made,broken,touch_made,touch_broken,connected\n";
   for (int seed = args.first_seed; seed < args.first_seed + args.seeds; ++seed) {
     char name[64];

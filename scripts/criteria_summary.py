@@ -20,6 +20,7 @@ import os
 import sys
 
 import numpy as np
+import numpy.lib.recfunctions  # noqa: F401 (append_fields)
 
 
 def seed_range(text):
@@ -40,27 +41,31 @@ def main():
     rows = np.concatenate(data)
     if args.seeds is not None:
         rows = rows[np.isin(rows["seed"].astype(int), sorted(args.seeds))]
-    crit = sorted({(float(e), float(w)) for e, w in zip(rows["settle_energy"], rows["settle_window"])},
-                  key=lambda c: (-c[0], c[1]))
+    if "near_gap" not in rows.dtype.names:  # files from before the near-contact check
+        rows = np.lib.recfunctions.append_fields(rows, "near_gap", np.zeros(len(rows)), usemask=False)
+    crit = sorted({(float(e), float(w), float(g)) for e, w, g in
+                   zip(rows["settle_energy"], rows["settle_window"], rows["near_gap"])},
+                  key=lambda c: (c[2], -c[0], c[1]))
     n_seeds = len(set(rows["seed"].astype(int)))
     print(f"{len(files)} files, {n_seeds} seeds, N after {int(rows['n_after'].min())}-{int(rows['n_after'].max())}\n")
-    print("| settle_energy | settle_window [s] | collisions | stopped early | displacement median [r0] | 90th pct | max "
+    print("| settle_energy | settle_window [s] | near_gap | collisions | stopped early | displacement median [r0] | 90th pct | max "
           "| > 0.01 r0 | > 0.1 r0 | contacts changed | made / broken | touching pairs made / broken "
           "| not connected at stop | stopped before t_struct "
           "| mean t_stop [s] | steps saved (fixed / criterion) |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    for e, w in crit:
-        r = rows[(rows["settle_energy"] == e) & (rows["settle_window"] == w)]
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    for e, w, g in crit:
+        r = rows[(rows["settle_energy"] == e) & (rows["settle_window"] == w) & (rows["near_gap"] == g)]
         d = r["disp_r0"]
         changed = (r["made"] + r["broken"]) > 0
         before = (r["stopped"] == 1) & (r["t_stop"] < r["t_struct"])
-        print(f"| {e:g} | {w:g} | {len(r)} | {int(r['stopped'].sum())} | {np.median(d):.1e} | "
+        print(f"| {e:g} | {w:g} | {g:g} | {len(r)} | {int(r['stopped'].sum())} | {np.median(d):.1e} | "
               f"{np.percentile(d, 90):.1e} | {d.max():.1e} | {np.mean(d > 0.01):.3f} | {np.mean(d > 0.1):.3f} | "
               f"{int(changed.sum())} ({np.mean(changed):.3f}) | {int(r['made'].sum())} / {int(r['broken'].sum())} | "
               f"{int(r['touch_made'].sum())} / {int(r['touch_broken'].sum())} | "
               f"{int((r['connected'] == 0).sum())} | {int(before.sum())} ({np.mean(before):.3f}) | "
               f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.0f}x |")
-    one = rows[(rows["settle_energy"] == crit[0][0]) & (rows["settle_window"] == crit[0][1])]
+    one = rows[(rows["settle_energy"] == crit[0][0]) & (rows["settle_window"] == crit[0][1]) &
+               (rows["near_gap"] == crit[0][2])]
     ts = one["t_struct"]
     print(f"\nt_struct (fixed runs, {len(ts)} collisions): median {np.median(ts):.2e} s, 90th pct "
           f"{np.percentile(ts, 90):.2e} s, max {ts.max():.2e} s; > 1e-4 s: {int((ts > 1e-4).sum())}")

@@ -22,6 +22,7 @@ void validate(const CollisionSettings& c) {
   require_positive("collision.max_time", c.max_time);
   require_positive("collision.settle_window", c.settle_window);
   require_positive("collision.settle_energy", c.settle_energy);
+  require_non_negative("collision.near_gap", c.near_gap);
   if (c.check_every < 1) throw ConfigError("collision.check_every", std::to_string(c.check_every), "must be >= 1");
   if (c.max_retries < 0) throw ConfigError("collision.max_retries", std::to_string(c.max_retries), "must be >= 0");
   if (!(c.connect_factor >= 1.0)) throw ConfigError("collision.connect_factor", std::to_string(c.connect_factor), "must be >= 1");
@@ -100,12 +101,13 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
     const double scale = e_coll + e_bind;
     const auto max_steps = static_cast<std::uint64_t>(std::ceil(settings.max_time / es.dt));
     const std::uint64_t start_signature = e.contact_signature();
-    SettleCriterion criterion(settings.settle_energy, SettleCriterion::window_steps(settings.settle_window, es.dt),
+    SettleCriterion criterion({settings.settle_energy, settings.settle_window, settings.near_gap}, es.dt, max_steps,
                               start_signature);
     auto check = [&](const Engine& en) {
       CollisionCheck c;
       c.attempt = attempt;
       c.dt = es.dt;
+      c.max_steps = max_steps;
       c.start_signature = start_signature;
       c.time = en.time();
       c.steps = en.steps();

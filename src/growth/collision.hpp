@@ -52,6 +52,7 @@ struct CollisionSettings {
   double max_time = 5e-4;          // [s] hard cap, the paper's fixed duration
   double settle_window = 2e-6;     // [s]
   double settle_energy = 1e-6;     // internal KE threshold, fraction of 1/2 mu v^2 + |U_vdw(h_min; r_ref, r_ref)| [-]
+  double near_gap = 0.0;           // near-contact check band, fraction of ri + rj (settle_criterion.hpp); 0: off [-]
   std::uint64_t check_every = 200; // steps between settle checks
   double initial_gap = -1.0;       // g0 [cm]; < 0: the smallest monomer radius present
   int max_retries = 10;

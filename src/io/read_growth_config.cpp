@@ -52,6 +52,7 @@ GrowthConfig read_growth_config(Config& cfg) {
   cs.max_time = cfg.number("collision.max_time", cs.max_time);
   cs.settle_window = cfg.number("collision.settle_window", cs.settle_window);
   cs.settle_energy = cfg.number("collision.settle_energy", cs.settle_energy);
+  cs.near_gap = cfg.number("collision.near_gap", cs.near_gap);
   const std::int64_t every = cfg.integer("collision.check_every", static_cast<std::int64_t>(cs.check_every));
   if (every < 1) throw ConfigError("collision.check_every", std::to_string(every), "must be >= 1");
   cs.check_every = static_cast<std::uint64_t>(every);
