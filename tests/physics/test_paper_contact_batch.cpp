@@ -1,0 +1,127 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "physics/paper_contact.hpp"
+#include "physics/paper_contact_batch.hpp"
+
+using namespace dustagg;
+
+namespace {
+
+// Random overlapping pairs with unequal radii (0.5 ... 2 r0), overlaps up to
+// 1e-2 (ri + rj), random velocities and spins; some pairs at rest or without
+// spin, so that paper_contact()'s "negligible v_t" and "no spin" branches are
+// taken too. Evaluated by the batch and one by one by paper_contact().
+struct Case {
+  std::vector<ContactInput> in;
+  std::vector<double> f[24];  // the batch's arrays, in ContactBatch order
+};
+
+Case make_case(std::size_t n, unsigned seed) {
+  constexpr double r0 = 1e-5;
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), r(0.5 * r0, 2.0 * r0), ov(1e-6, 1e-2);
+  Case c;
+  for (auto& a : c.f) a.assign(n, 0.0);
+  for (std::size_t k = 0; k < n; ++k) {
+    ContactInput in{};
+    in.ri = r(rng);
+    in.rj = r(rng);
+    Vec3 dir{u(rng), u(rng), u(rng)};
+    dir = dir * (1.0 / norm(dir));
+    const double d = (in.ri + in.rj) * (1.0 - ov(rng));
+    const Vec3 dx = dir * d;
+    in.d2 = norm2(dx);
+    in.d = std::sqrt(in.d2);
+    in.n = dx * (1.0 / in.d);
+    in.d2_prev = in.d2 * (1.0 + 1e-6 * u(rng));  // approaching or separating
+    if (k % 7 != 3) {
+      in.vi = {u(rng), u(rng), u(rng)};
+      in.vj = {u(rng), u(rng), u(rng)};
+    }
+    if (k % 5 != 2) {
+      in.wi = Vec3{u(rng), u(rng), u(rng)} * 1e4;
+      in.wj = k % 3 == 0 ? in.wi : Vec3{u(rng), u(rng), u(rng)} * 1e4;
+    }
+    const Vec3 dv = in.vj - in.vi;
+    const double vals[15] = {dx.x, dx.y, dx.z, in.d2_prev, in.ri, in.rj, dv.x, dv.y, dv.z,
+                             in.wi.x, in.wi.y, in.wi.z, in.wj.x, in.wj.y, in.wj.z};
+    for (int q = 0; q < 15; ++q) c.f[q][k] = vals[q];
+    c.in.push_back(in);
+  }
+  return c;
+}
+
+void run_batch(const ContactParams& p, Case& c) {
+  auto* f = c.f;
+  const ContactBatch b{f[0].data(),  f[1].data(),  f[2].data(),  f[3].data(),  f[4].data(),  f[5].data(),
+                       f[6].data(),  f[7].data(),  f[8].data(),  f[9].data(),  f[10].data(), f[11].data(),
+                       f[12].data(), f[13].data(), f[14].data(), f[15].data(), f[16].data(), f[17].data(),
+                       f[18].data(), f[19].data(), f[20].data(), f[21].data(), f[22].data(), f[23].data()};
+  paper_contact_batch(p, b, c.in.size());
+}
+
+std::vector<ContactParams> all_switches() {
+  std::vector<ContactParams> ps;
+  for (int m = 0; m < 8; ++m) {
+    ContactParams p;
+    p.k_in = 1.05e3;
+    p.cohesion = m & 1;
+    p.sliding = m & 2;
+    p.rolling = m & 4;
+    ps.push_back(p);
+  }
+  return ps;
+}
+
+double rel(double a, double b, double scale) { return std::abs(a - b) / scale; }
+
+}  // namespace
+
+TEST(PaperContactBatch, MatchesThePaperContactKernel) {
+  // 61 pairs: a vector loop, its epilogue and a scalar remainder
+  Case c = make_case(61, 1234);
+  for (const ContactParams& p : all_switches()) {
+    run_batch(p, c);
+    for (std::size_t k = 0; k < c.in.size(); ++k) {
+      const ContactOutput ref = paper_contact(p, c.in[k]);
+      const Vec3 got[3] = {{c.f[15][k], c.f[16][k], c.f[17][k]},
+                           {c.f[18][k], c.f[19][k], c.f[20][k]},
+                           {c.f[21][k], c.f[22][k], c.f[23][k]}};
+      const Vec3 want[3] = {ref.force_i, ref.torque_i, ref.torque_j};
+      for (int v = 0; v < 3; ++v) {
+        const double scale = std::max(norm(want[v]), 1e-300);
+        for (int q = 0; q < 3; ++q)
+          EXPECT_LE(rel(got[v][q], want[v][q], scale), 1e-14)
+              << "pair " << k << " output " << v << " component " << q << " cohesion " << p.cohesion
+              << " sliding " << p.sliding << " rolling " << p.rolling;
+      }
+    }
+  }
+}
+
+// Stronger than needed by the physics, but what keeps the engine's results
+// (and the golden hashes) unchanged: with -ffp-contract=off the batch does
+// paper_contact()'s operations in its order, so it agrees bit for bit.
+TEST(PaperContactBatch, AgreesBitForBitWithThePaperContactKernel) {
+  Case c = make_case(37, 99);
+  for (const ContactParams& p : all_switches()) {
+    run_batch(p, c);
+    for (std::size_t k = 0; k < c.in.size(); ++k) {
+      const ContactOutput ref = paper_contact(p, c.in[k]);
+      EXPECT_EQ(c.f[15][k], ref.force_i.x);
+      EXPECT_EQ(c.f[16][k], ref.force_i.y);
+      EXPECT_EQ(c.f[17][k], ref.force_i.z);
+      EXPECT_EQ(c.f[18][k], ref.torque_i.x);
+      EXPECT_EQ(c.f[19][k], ref.torque_i.y);
+      EXPECT_EQ(c.f[20][k], ref.torque_i.z);
+      EXPECT_EQ(c.f[21][k], ref.torque_j.x);
+      EXPECT_EQ(c.f[22][k], ref.torque_j.y);
+      EXPECT_EQ(c.f[23][k], ref.torque_j.z);
+    }
+  }
+}
