@@ -5,13 +5,17 @@
 // skipped exactly here, so the result does not depend on when a neighbour
 // list was built; for the exact path pass gap_cutoff = +infinity.
 //
-// Each row runs in three passes. Pass 1 is branch-free over all partners and
-// vectorises: distances, contact flags and the non-contact van der Waals
-// force F(max(gap, h_min)) / d * dx (zero for overlapping pairs). Pass 2
-// accumulates those in partner order, branch-free, and lists the overlapping
-// pairs; pass 3 evaluates the full contact kernel (paper_contact.hpp) for
-// them, in partner order. Summation order is fixed by the row order, so
-// results are bit-identical run to run.
+// Rows are processed in blocks of consecutive rows. For each row of a block,
+// pass 1 is branch-free over all partners and vectorises: distances, contact
+// flags and the non-contact van der Waals force F(max(gap, h_min)) / d * dx
+// (zero for overlapping pairs); the overlapping pairs are then listed and
+// their inputs gathered into a structure-of-arrays batch. Pass 2 evaluates
+// the full contact kernel for the whole block's batch in one vectorised loop
+// (paper_contact_batch.hpp: the same arithmetic as paper_contact(), bit for
+// bit). Pass 3 accumulates, row by row in partner order, first the
+// non-contact forces, then the contacts' forces and torques: exactly the
+// order of summation of a row-at-a-time loop, so results are bit-identical
+// run to run and whatever the block size.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -21,6 +25,7 @@
 
 #include "physics/contact_params.hpp"
 #include "physics/paper_contact.hpp"
+#include "physics/paper_contact_batch.hpp"
 #include "physics/van_der_waals.hpp"
 #include "state/sphere_store.hpp"
 
@@ -85,18 +90,50 @@ class PairForces {
                           bool refresh_far = true);
 
  private:
+  // Partners per block at most (unless one row is longer): the block's
+  // per-partner arrays stay in L1. A block is also closed once it holds
+  // block_contacts contacts, enough to fill the vector lanes.
+  static constexpr std::size_t block_partners = 512;
+  static constexpr std::size_t block_contacts = 64;
+  static constexpr std::size_t lanes = 4;  // the batch is padded to a multiple of this
+
   void pack(const SphereStore& s, std::size_t longest_row);
-  template <bool Contacts>
-  void row(std::uint32_t i, std::span<const std::uint32_t> partners, SphereStore& s, const ContactParams& p,
-           double gap_cutoff, Vec3* force, PairForceResult& res);
+  // Pass 1 of row i into fx_.. at offset off.
+  void stage(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p, double gap_cutoff,
+             std::size_t off);
+  // Lists the contacts of the row staged at off and gathers their inputs into
+  // the batch from entry nc on; returns the new batch size.
+  std::size_t list_contacts(std::uint32_t i, std::span<const std::uint32_t> partners, const SphereStore& s,
+                            std::size_t off, std::size_t nc);
+  // Passes 2 and 3 for the block's rows; empties the block.
+  void flush(SphereStore& s, const ContactParams& p, std::size_t nc, PairForceResult& res);
+  // A far row (no contacts possible): pass 1 and the non-contact sums.
+  void far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p, double gap_cutoff,
+               Vec3* force);
+
   struct Packed {
     double x, y, z, r;
   };
+  struct BlockRow {
+    std::uint32_t i;
+    const std::uint32_t* js;
+    std::size_t m, off;  // partners, offset in fx_..
+    std::size_t c0, c1;  // contacts [c0, c1) of the batch
+  };
+  // the batch: inputs and outputs, one array each, contiguous in batch_
+  enum Field : std::size_t { DX, DY, DZ, D2P, RI, RJ, DVX, DVY, DVZ, WIX, WIY, WIZ, WJX, WJY, WJZ, n_inputs,
+                             FX = n_inputs, FY, FZ, TIX, TIY, TIZ, TJX, TJY, TJZ, n_fields };
+  double* field(Field f) { return batch_.data() + f * batch_cap_; }
+
   std::vector<Packed> packed_;                    // per sphere, one 32-byte load per partner
   std::vector<double> gx_, gy_, gz_, gr_;         // partners of the current row, gathered
-  std::vector<double> fx_, fy_, fz_;              // per partner of the current row
+  std::vector<double> fx_, fy_, fz_;              // per partner of the block's rows
   std::vector<double> touch_;                     // 1 where the pair overlaps
   std::vector<std::uint32_t> contact_idx_;        // partners of the current row that overlap
+  std::vector<double> batch_;                     // n_fields arrays of batch_cap_ entries
+  std::vector<std::uint32_t> batch_j_;            // partner j of each batch entry
+  std::size_t block_cap_ = 0, batch_cap_ = 0;
+  std::vector<BlockRow> block_;
   std::vector<Vec3> far_force_;                   // forces of the far pairs at their last refresh
 };
 
@@ -112,21 +149,25 @@ inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
   const std::size_t n = s.size();
   packed_.resize(n);
   for (std::size_t i = 0; i < n; ++i) packed_[i] = {s.pos[i].x, s.pos[i].y, s.pos[i].z, s.radius[i]};
-  if (fx_.size() < longest_row) {
+  if (gx_.size() < longest_row) {
     for (auto* v : {&gx_, &gy_, &gz_, &gr_}) v->resize(longest_row);
-    fx_.resize(longest_row);
-    fy_.resize(longest_row);
-    fz_.resize(longest_row);
-    touch_.resize(longest_row);
     contact_idx_.resize(longest_row + 1);
+  }
+  const std::size_t cap = std::max(longest_row, block_partners);
+  if (block_cap_ < cap) {
+    block_cap_ = cap;
+    for (auto* v : {&fx_, &fy_, &fz_, &touch_}) v->resize(cap);
+  }
+  // contacts in a block: fewer than block_contacts before its last row, plus that row's, plus padding
+  if (batch_cap_ < block_contacts + longest_row + lanes) {
+    batch_cap_ = block_contacts + longest_row + lanes;
+    batch_.assign(n_fields * batch_cap_, 0.0);
+    batch_j_.resize(batch_cap_);
   }
 }
 
-// One row: the partners j of sphere i; forces summed into `force`, in partner
-// order. Contacts = false for far rows, which cannot hold a contact.
-template <bool Contacts>
-void PairForces::row(std::uint32_t i, std::span<const std::uint32_t> partners, SphereStore& s, const ContactParams& p,
-                     double gap_cutoff, Vec3* force, PairForceResult& res) {
+inline void PairForces::stage(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p,
+                              double gap_cutoff, std::size_t off) {
   const std::uint32_t* __restrict js = partners.data();
   const std::size_t m = partners.size();
   const Packed* __restrict packed = packed_.data();
@@ -134,14 +175,10 @@ void PairForces::row(std::uint32_t i, std::span<const std::uint32_t> partners, S
   double* __restrict gy = gy_.data();
   double* __restrict gz = gz_.data();
   double* __restrict gr = gr_.data();
-  double* __restrict fx = fx_.data();
-  double* __restrict fy = fy_.data();
-  double* __restrict fz = fz_.data();
-  double* __restrict touch = touch_.data();
   // Without cohesion only contacts matter: a zero Hamaker constant zeroes pass 1's force.
   const double a64 = (p.cohesion ? p.hamaker : 0.0) * (64.0 / 6.0);
   const Packed pi = packed[i];
-  const double xi = pi.x, yi = pi.y, zi = pi.z, ri = pi.r, ri3 = ri * ri * ri;
+  const double ri = pi.r, ri3 = ri * ri * ri;
   // pass 0: gather the partners into contiguous arrays (the vectoriser
   // will not emit gathers on every target, and measured slower with them)
   for (std::size_t k = 0; k < m; ++k) {
@@ -152,46 +189,107 @@ void PairForces::row(std::uint32_t i, std::span<const std::uint32_t> partners, S
     gr[k] = q.r;
   }
   // pass 1: branch-free, vectorisable
-  detail::noncontact_row(m, gx, gy, gz, gr, xi, yi, zi, ri, ri3, gap_cutoff, p.h_min, a64, fx, fy, fz, touch);
-  // pass 2: accumulate the non-contact forces in partner order, branch-free
-  // (fx.. are zero for contacts), listing the contacts on the way
-  Vec3 fi{};
-  std::size_t nc = 0;
+  detail::noncontact_row(m, gx, gy, gz, gr, pi.x, pi.y, pi.z, ri, ri3, gap_cutoff, p.h_min, a64, fx_.data() + off,
+                         fy_.data() + off, fz_.data() + off, touch_.data() + off);
+}
+
+inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const std::uint32_t> partners,
+                                             const SphereStore& s, std::size_t off, std::size_t nc) {
+  const std::size_t m = partners.size();
+  const double* __restrict touch = touch_.data() + off;
   std::uint32_t* __restrict cidx = contact_idx_.data();
-  for (std::size_t k = 0; k < m; ++k) {
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < m; ++k) {  // branch-free listing
+    cidx[n] = static_cast<std::uint32_t>(k);
+    n += touch[k] != 0.0;
+  }
+  if (n == 0) return nc;
+  const Packed pi = packed_[i];
+  const Vec3 pp = s.pos_prev[i], vi = s.vel[i], wi = s.omega[i];
+  double* b = batch_.data();
+  const std::size_t w = batch_cap_;
+  for (std::size_t c = 0; c < n; ++c, ++nc) {
+    const std::size_t k = cidx[c];
+    const std::uint32_t j = partners[k];
+    const Packed pj = packed_[j];
+    // as paper_contact()'s caller would: x_j - x_i, |x_j - x_i|^2 at the previous step, v_j - v_i
+    const Vec3 dv = s.vel[j] - vi;
+    const Vec3 wj = s.omega[j];
+    b[DX * w + nc] = pj.x - pi.x;
+    b[DY * w + nc] = pj.y - pi.y;
+    b[DZ * w + nc] = pj.z - pi.z;
+    b[D2P * w + nc] = norm2(s.pos_prev[j] - pp);
+    b[RI * w + nc] = pi.r;
+    b[RJ * w + nc] = pj.r;
+    b[DVX * w + nc] = dv.x;
+    b[DVY * w + nc] = dv.y;
+    b[DVZ * w + nc] = dv.z;
+    b[WIX * w + nc] = wi.x;
+    b[WIY * w + nc] = wi.y;
+    b[WIZ * w + nc] = wi.z;
+    b[WJX * w + nc] = wj.x;
+    b[WJY * w + nc] = wj.y;
+    b[WJZ * w + nc] = wj.z;
+    batch_j_[nc] = j;
+  }
+  return nc;
+}
+
+inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_t nc, PairForceResult& res) {
+  const std::size_t w = batch_cap_;
+  double* b = batch_.data();
+  if (nc > 0) {
+    // pad to whole vectors with copies of the last contact (results unused)
+    const std::size_t padded = (nc + lanes - 1) / lanes * lanes;
+    for (std::size_t f = 0; f < n_inputs; ++f)
+      for (std::size_t c = nc; c < padded; ++c) b[f * w + c] = b[f * w + nc - 1];
+    const ContactBatch cb{field(DX),  field(DY),  field(DZ),  field(D2P), field(RI),  field(RJ),
+                          field(DVX), field(DVY), field(DVZ), field(WIX), field(WIY), field(WIZ),
+                          field(WJX), field(WJY), field(WJZ), field(FX),  field(FY),  field(FZ),
+                          field(TIX), field(TIY), field(TIZ), field(TJX), field(TJY), field(TJZ)};
+    paper_contact_batch(p, cb, padded);
+  }
+  // pass 3: accumulate row by row, in partner order
+  Vec3* force = s.force.data();
+  Vec3* torque = s.torque.data();
+  const double* __restrict fx = fx_.data();
+  const double* __restrict fy = fy_.data();
+  const double* __restrict fz = fz_.data();
+  for (const BlockRow& r : block_) {
+    const std::uint32_t* __restrict js = r.js;
+    Vec3 fi{};
+    for (std::size_t k = 0; k < r.m; ++k) {  // non-contact (zero for contacts), branch-free
+      const Vec3 f{fx[r.off + k], fy[r.off + k], fz[r.off + k]};
+      fi += f;
+      force[js[k]] -= f;
+    }
+    for (std::size_t c = r.c0; c < r.c1; ++c) {
+      const std::uint32_t j = batch_j_[c];
+      const Vec3 f{b[FX * w + c], b[FY * w + c], b[FZ * w + c]};
+      fi += f;
+      force[j] -= f;
+      torque[r.i] += Vec3{b[TIX * w + c], b[TIY * w + c], b[TIZ * w + c]};
+      torque[j] += Vec3{b[TJX * w + c], b[TJY * w + c], b[TJZ * w + c]};
+      res.signature += contact_hash(r.i, j);
+    }
+    res.contacts += static_cast<std::uint32_t>(r.c1 - r.c0);
+    force[r.i] += fi;
+  }
+  block_.clear();
+}
+
+inline void PairForces::far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p,
+                                double gap_cutoff, Vec3* force) {
+  stage(i, partners, p, gap_cutoff, 0);
+  const std::uint32_t* __restrict js = partners.data();
+  const double* __restrict fx = fx_.data();
+  const double* __restrict fy = fy_.data();
+  const double* __restrict fz = fz_.data();
+  Vec3 fi{};
+  for (std::size_t k = 0; k < partners.size(); ++k) {
     const Vec3 f{fx[k], fy[k], fz[k]};
     fi += f;
     force[js[k]] -= f;
-    if constexpr (Contacts) {  // far rows hold no contacts: nothing to list
-      cidx[nc] = static_cast<std::uint32_t>(k);
-      nc += touch[k] != 0.0;
-    }
-  }
-  // pass 3: the full kernel for the few contacts, in partner order
-  if constexpr (Contacts) {
-    for (std::size_t c = 0; c < nc; ++c) {
-      const std::size_t k = cidx[c];
-      const std::uint32_t j = js[k];
-      const Vec3 dx = s.pos[j] - s.pos[i];
-      ContactInput in;
-      in.d2 = norm2(dx);
-      in.d = std::sqrt(in.d2);
-      in.n = dx * (1.0 / in.d);
-      in.d2_prev = norm2(s.pos_prev[j] - s.pos_prev[i]);
-      in.ri = ri;
-      in.rj = gr[k];
-      in.vi = s.vel[i];
-      in.vj = s.vel[j];
-      in.wi = s.omega[i];
-      in.wj = s.omega[j];
-      const ContactOutput out = paper_contact(p, in);
-      fi += out.force_i;
-      force[j] -= out.force_i;
-      s.torque[i] += out.torque_i;
-      s.torque[j] += out.torque_j;
-      ++res.contacts;
-      res.signature += contact_hash(i, j);
-    }
   }
   force[i] += fi;
 }
@@ -206,15 +304,28 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
   if (source.has_far()) {
     if (refresh_far || far_force_.size() != n) {
       far_force_.assign(n, Vec3{});
-      for (std::uint32_t i = 0; i < rows; ++i)
-        row<false>(i, source.far_row(i), s, p, gap_cutoff, far_force_.data(), res);
+      for (std::uint32_t i = 0; i < rows; ++i) far_row(i, source.far_row(i), p, gap_cutoff, far_force_.data());
     }
     s.force = far_force_;
   } else {
     for (auto& f : s.force) f = {};
   }
   for (auto& t : s.torque) t = {};
-  for (std::uint32_t i = 0; i < rows; ++i) row<true>(i, source.row(i), s, p, gap_cutoff, s.force.data(), res);
+  block_.clear();
+  std::size_t off = 0, nc = 0;
+  for (std::uint32_t i = 0; i < rows; ++i) {
+    const std::span<const std::uint32_t> partners = source.row(i);
+    if (!block_.empty() && (off + partners.size() > block_cap_ || nc >= block_contacts)) {
+      flush(s, p, nc, res);
+      off = nc = 0;
+    }
+    stage(i, partners, p, gap_cutoff, off);
+    const std::size_t c0 = nc;
+    nc = list_contacts(i, partners, s, off, nc);
+    block_.push_back({i, partners.data(), partners.size(), off, c0, nc});
+    off += partners.size();
+  }
+  flush(s, p, nc, res);
   return res;
 }
 
