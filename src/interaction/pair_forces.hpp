@@ -11,7 +11,7 @@
 // (zero for overlapping pairs); the overlapping pairs are then listed and
 // their inputs gathered into a structure-of-arrays batch. Pass 2 evaluates
 // the full contact kernel for the whole block's batch in one vectorised loop
-// (paper_contact_batch.hpp: the same arithmetic as paper_contact(), bit for
+// (contact_batch in paper_contact_batch.hpp: the same arithmetic as paper_contact(), bit for
 // bit). Pass 3 accumulates, row by row in partner order, first the
 // non-contact forces, then the contacts' forces and torques: exactly the
 // order of summation of a row-at-a-time loop, so results are bit-identical
@@ -95,7 +95,6 @@ class PairForces {
   // block_contacts contacts, enough to fill the vector lanes.
   static constexpr std::size_t block_partners = 512;
   static constexpr std::size_t block_contacts = 64;
-  static constexpr std::size_t lanes = 4;  // the batch is padded to a multiple of this
 
   void pack(const SphereStore& s, std::size_t longest_row);
   // Pass 1 of row i into fx_.. at offset off.
@@ -120,17 +119,13 @@ class PairForces {
     std::size_t m, off;  // partners, offset in fx_..
     std::size_t c0, c1;  // contacts [c0, c1) of the batch
   };
-  // the batch: inputs and outputs, one array each, contiguous in batch_
-  enum Field : std::size_t { DX, DY, DZ, D2P, RI, RJ, DVX, DVY, DVZ, WIX, WIY, WIZ, WJX, WJY, WJZ, n_inputs,
-                             FX = n_inputs, FY, FZ, TIX, TIY, TIZ, TJX, TJY, TJZ, n_fields };
-  double* field(Field f) { return batch_.data() + f * batch_cap_; }
 
   std::vector<Packed> packed_;                    // per sphere, one 32-byte load per partner
   std::vector<double> gx_, gy_, gz_, gr_;         // partners of the current row, gathered
   std::vector<double> fx_, fy_, fz_;              // per partner of the block's rows
   std::vector<double> touch_;                     // 1 where the pair overlaps
   std::vector<std::uint32_t> contact_idx_;        // partners of the current row that overlap
-  std::vector<double> batch_;                     // n_fields arrays of batch_cap_ entries
+  std::vector<double> batch_;                     // the contacts' inputs and outputs, in chunks (contact_batch)
   std::vector<std::uint32_t> batch_j_;            // partner j of each batch entry
   std::size_t block_cap_ = 0, batch_cap_ = 0;
   std::vector<BlockRow> block_;
@@ -159,9 +154,10 @@ inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
     for (auto* v : {&fx_, &fy_, &fz_, &touch_}) v->resize(cap);
   }
   // contacts in a block: fewer than block_contacts before its last row, plus that row's, plus padding
-  if (batch_cap_ < block_contacts + longest_row + lanes) {
-    batch_cap_ = block_contacts + longest_row + lanes;
-    batch_.assign(n_fields * batch_cap_, 0.0);
+  const std::size_t chunks = (block_contacts + longest_row) / contact_batch::lanes + 1;
+  if (batch_cap_ < chunks * contact_batch::lanes) {
+    batch_cap_ = chunks * contact_batch::lanes;
+    batch_.assign(chunks * contact_batch::chunk_size, 0.0);
     batch_j_.resize(batch_cap_);
   }
 }
@@ -206,8 +202,7 @@ inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const st
   if (n == 0) return nc;
   const Packed pi = packed_[i];
   const Vec3 pp = s.pos_prev[i], vi = s.vel[i], wi = s.omega[i];
-  double* b = batch_.data();
-  const std::size_t w = batch_cap_;
+  using namespace contact_batch;
   for (std::size_t c = 0; c < n; ++c, ++nc) {
     const std::size_t k = cidx[c];
     const std::uint32_t j = partners[k];
@@ -215,39 +210,36 @@ inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const st
     // as paper_contact()'s caller would: x_j - x_i, |x_j - x_i|^2 at the previous step, v_j - v_i
     const Vec3 dv = s.vel[j] - vi;
     const Vec3 wj = s.omega[j];
-    b[DX * w + nc] = pj.x - pi.x;
-    b[DY * w + nc] = pj.y - pi.y;
-    b[DZ * w + nc] = pj.z - pi.z;
-    b[D2P * w + nc] = norm2(s.pos_prev[j] - pp);
-    b[RI * w + nc] = pi.r;
-    b[RJ * w + nc] = pj.r;
-    b[DVX * w + nc] = dv.x;
-    b[DVY * w + nc] = dv.y;
-    b[DVZ * w + nc] = dv.z;
-    b[WIX * w + nc] = wi.x;
-    b[WIY * w + nc] = wi.y;
-    b[WIZ * w + nc] = wi.z;
-    b[WJX * w + nc] = wj.x;
-    b[WJY * w + nc] = wj.y;
-    b[WJZ * w + nc] = wj.z;
+    double* q = batch_.data() + at(nc, DX);  // field f of this contact at q[f * lanes]
+    q[DX * lanes] = pj.x - pi.x;
+    q[DY * lanes] = pj.y - pi.y;
+    q[DZ * lanes] = pj.z - pi.z;
+    q[D2P * lanes] = norm2(s.pos_prev[j] - pp);
+    q[RI * lanes] = pi.r;
+    q[RJ * lanes] = pj.r;
+    q[DVX * lanes] = dv.x;
+    q[DVY * lanes] = dv.y;
+    q[DVZ * lanes] = dv.z;
+    q[WIX * lanes] = wi.x;
+    q[WIY * lanes] = wi.y;
+    q[WIZ * lanes] = wi.z;
+    q[WJX * lanes] = wj.x;
+    q[WJY * lanes] = wj.y;
+    q[WJZ * lanes] = wj.z;
     batch_j_[nc] = j;
   }
   return nc;
 }
 
 inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_t nc, PairForceResult& res) {
-  const std::size_t w = batch_cap_;
+  using namespace contact_batch;
   double* b = batch_.data();
   if (nc > 0) {
-    // pad to whole vectors with copies of the last contact (results unused)
+    // pad the last chunk with copies of the last contact (results unused)
     const std::size_t padded = (nc + lanes - 1) / lanes * lanes;
-    for (std::size_t f = 0; f < n_inputs; ++f)
-      for (std::size_t c = nc; c < padded; ++c) b[f * w + c] = b[f * w + nc - 1];
-    const ContactBatch cb{field(DX),  field(DY),  field(DZ),  field(D2P), field(RI),  field(RJ),
-                          field(DVX), field(DVY), field(DVZ), field(WIX), field(WIY), field(WIZ),
-                          field(WJX), field(WJY), field(WJZ), field(FX),  field(FY),  field(FZ),
-                          field(TIX), field(TIY), field(TIZ), field(TJX), field(TJY), field(TJZ)};
-    paper_contact_batch(p, cb, padded);
+    for (std::size_t c = nc; c < padded; ++c)
+      for (std::size_t f = 0; f < n_inputs; ++f) b[at(c, Field(f))] = b[at(nc - 1, Field(f))];
+    evaluate(p, b, padded / lanes);
   }
   // pass 3: accumulate row by row, in partner order
   Vec3* force = s.force.data();
@@ -265,11 +257,12 @@ inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_
     }
     for (std::size_t c = r.c0; c < r.c1; ++c) {
       const std::uint32_t j = batch_j_[c];
-      const Vec3 f{b[FX * w + c], b[FY * w + c], b[FZ * w + c]};
+      const double* q = b + at(c, FX) - FX * lanes;  // field f of this contact at q[f * lanes]
+      const Vec3 f{q[FX * lanes], q[FY * lanes], q[FZ * lanes]};
       fi += f;
       force[j] -= f;
-      torque[r.i] += Vec3{b[TIX * w + c], b[TIY * w + c], b[TIZ * w + c]};
-      torque[j] += Vec3{b[TJX * w + c], b[TJY * w + c], b[TJZ * w + c]};
+      torque[r.i] += Vec3{q[TIX * lanes], q[TIY * lanes], q[TIZ * lanes]};
+      torque[j] += Vec3{q[TJX * lanes], q[TJY * lanes], q[TJZ * lanes]};
       res.signature += contact_hash(r.i, j);
     }
     res.contacts += static_cast<std::uint32_t>(r.c1 - r.c0);

@@ -3,25 +3,17 @@
 #include <cmath>
 #include <limits>
 
-namespace dustagg {
+namespace dustagg::contact_batch {
 
 namespace {
 
-// The loop itself, with restrict-qualified arrays so that it vectorises.
+// One chunk; the lane loop has a fixed trip count and vectorises.
 // Written out component by component in paper_contact()'s operation order.
-void batch_loop(std::size_t n, const double* __restrict dx_, const double* __restrict dy_,
-                const double* __restrict dz_, const double* __restrict d2p_, const double* __restrict ri_,
-                const double* __restrict rj_, const double* __restrict dvx_, const double* __restrict dvy_,
-                const double* __restrict dvz_, const double* __restrict wix_, const double* __restrict wiy_,
-                const double* __restrict wiz_, const double* __restrict wjx_, const double* __restrict wjy_,
-                const double* __restrict wjz_, double* __restrict fx_, double* __restrict fy_,
-                double* __restrict fz_, double* __restrict tix_, double* __restrict tiy_, double* __restrict tiz_,
-                double* __restrict tjx_, double* __restrict tjy_, double* __restrict tjz_, double k_in,
-                double k_out, double hamaker64, double h_min, double mu_s, double vt2_min, double mu_r,
-                double u2_min) {
-  for (std::size_t c = 0; c < n; ++c) {
-    const double dx = dx_[c], dy = dy_[c], dz = dz_[c];
-    const double ri = ri_[c], rj = rj_[c];
+inline void chunk(double* __restrict q, double k_in, double k_out, double hamaker64, double h_min, double mu_s,
+                  double vt2_min, double mu_r, double u2_min) {
+  for (std::size_t c = 0; c < lanes; ++c) {
+    const double dx = q[DX * lanes + c], dy = q[DY * lanes + c], dz = q[DZ * lanes + c];
+    const double ri = q[RI * lanes + c], rj = q[RJ * lanes + c];
     const double d2 = dx * dx + dy * dy + dz * dz;
     const double d = std::sqrt(d2);
     const double inv = 1.0 / d;
@@ -29,7 +21,7 @@ void batch_loop(std::size_t n, const double* __restrict dx_, const double* __res
 
     const double s = ri + rj;
     const double delta = s - d;
-    const double k = d2 < d2p_[c] ? k_in : k_out;
+    const double k = d2 < q[D2P * lanes + c] ? k_in : k_out;
     const double f_el = 0.5 * k * delta;
     // vdw::force(h_min, ri, rj, A)
     const double d1 = h_min * (h_min + 2.0 * s);
@@ -39,15 +31,15 @@ void batch_loop(std::size_t n, const double* __restrict dx_, const double* __res
     const double fn = f_vdw - f_el;
     double fx = nx * fn, fy = ny * fn, fz = nz * fn;
 
-    const double q = d / s;
-    const double ai = q * ri, aj = -q * rj;
+    const double qq = d / s;
+    const double ai = qq * ri, aj = -qq * rj;
     const double raix = nx * ai, raiy = ny * ai, raiz = nz * ai;
     const double rajx = nx * aj, rajy = ny * aj, rajz = nz * aj;
-    const double wix = wix_[c], wiy = wiy_[c], wiz = wiz_[c];
-    const double wjx = wjx_[c], wjy = wjy_[c], wjz = wjz_[c];
+    const double wix = q[WIX * lanes + c], wiy = q[WIY * lanes + c], wiz = q[WIZ * lanes + c];
+    const double wjx = q[WJX * lanes + c], wjy = q[WJY * lanes + c], wjz = q[WJZ * lanes + c];
 
     // sliding: v_t = dv - (dv.n) n - wi x r_ai + wj x r_aj
-    const double dvx = dvx_[c], dvy = dvy_[c], dvz = dvz_[c];
+    const double dvx = q[DVX * lanes + c], dvy = q[DVY * lanes + c], dvz = q[DVZ * lanes + c];
     const double dvn = dvx * nx + dvy * ny + dvz * nz;
     const double c1x = wiy * raiz - wiz * raiy, c1y = wiz * raix - wix * raiz, c1z = wix * raiy - wiy * raix;
     const double c2x = wjy * rajz - wjz * rajy, c2y = wjz * rajx - wjx * rajz, c2z = wjx * rajy - wjy * rajx;
@@ -70,18 +62,18 @@ void batch_loop(std::size_t n, const double* __restrict dx_, const double* __res
     fx += fsx;
     fy += fsy;
     fz += fsz;
-    fx_[c] = fx;
-    fy_[c] = fy;
-    fz_[c] = fz;
+    q[FX * lanes + c] = fx;
+    q[FY * lanes + c] = fy;
+    q[FZ * lanes + c] = fz;
     // tau_i = r_ai x (F_s + F_r), tau_j = r_aj x (F_r - F_s)
     const double pX = fsx + frx, pY = fsy + fry, pZ = fsz + frz;
     const double mX = frx - fsx, mY = fry - fsy, mZ = frz - fsz;
-    tix_[c] = raiy * pZ - raiz * pY;
-    tiy_[c] = raiz * pX - raix * pZ;
-    tiz_[c] = raix * pY - raiy * pX;
-    tjx_[c] = rajy * mZ - rajz * mY;
-    tjy_[c] = rajz * mX - rajx * mZ;
-    tjz_[c] = rajx * mY - rajy * mX;
+    q[TIX * lanes + c] = raiy * pZ - raiz * pY;
+    q[TIY * lanes + c] = raiz * pX - raix * pZ;
+    q[TIZ * lanes + c] = raix * pY - raiy * pX;
+    q[TJX * lanes + c] = rajy * mZ - rajz * mY;
+    q[TJY * lanes + c] = rajz * mX - rajx * mZ;
+    q[TJZ * lanes + c] = rajx * mY - rajy * mX;
   }
 }
 
@@ -90,12 +82,12 @@ void batch_loop(std::size_t n, const double* __restrict dx_, const double* __res
 // Switched-off terms become thresholds nothing exceeds (a zero Hamaker
 // constant gives f_vdw = +0 exactly, as paper_contact()'s 0.0 does), since
 // selects on a loop-invariant flag do not vectorise.
-void paper_contact_batch(const ContactParams& p, const ContactBatch& b, std::size_t n) {
+void evaluate(const ContactParams& p, double* batch, std::size_t n_chunks) {
   constexpr double inf = std::numeric_limits<double>::infinity();
-  batch_loop(n, b.dx, b.dy, b.dz, b.d2_prev, b.ri, b.rj, b.dvx, b.dvy, b.dvz, b.wix, b.wiy, b.wiz, b.wjx, b.wjy,
-             b.wjz, b.fx, b.fy, b.fz, b.tix, b.tiy, b.tiz, b.tjx, b.tjy, b.tjz, p.k_in, p.k_out(),
-             p.cohesion ? p.hamaker * (64.0 / 6.0) : 0.0, p.h_min, p.mu_s, p.sliding && p.mu_s > 0.0 ? 1e-30 : inf,
-             p.mu_r, p.rolling && p.mu_r > 0.0 ? 1e-300 : inf);
+  const double k_in = p.k_in, k_out = p.k_out(), a64 = p.cohesion ? p.hamaker * (64.0 / 6.0) : 0.0;
+  const double vt2_min = p.sliding && p.mu_s > 0.0 ? 1e-30 : inf, u2_min = p.rolling && p.mu_r > 0.0 ? 1e-300 : inf;
+  for (std::size_t ch = 0; ch < n_chunks; ++ch)
+    chunk(batch + ch * chunk_size, k_in, k_out, a64, p.h_min, p.mu_s, vt2_min, p.mu_r, u2_min);
 }
 
-}  // namespace dustagg
+}  // namespace dustagg::contact_batch

@@ -6,33 +6,45 @@
 // project's -ffp-contract=off the results are the same bit for bit (the
 // branches of paper_contact() become selects, which pick the same values).
 //
-// Inputs per pair c (i < j, n from i to j): the centre separation
+// Layout: the batch is a sequence of chunks of `lanes` pairs; a chunk holds
+// n_fields arrays of `lanes` doubles, field after field (entry l of field f
+// at chunk[f * lanes + l]). One pointer and constant offsets address a whole
+// chunk, so that filling and reading it needs no per-field pointers.
+// Inputs per pair (i < j, n from i to j): the centre separation
 // dx = x_j - x_i, the previous squared distance, the radii, dv = v_j - v_i and
 // both angular velocities. Outputs: the force on i (the force on j is its
-// negative) and both torques. All arrays hold at least n entries; lanes are
-// independent, so a caller may pad n up to a multiple of the vector width
-// with copies of a valid pair.
+// negative) and both torques. Lanes are independent: unused lanes of the last
+// chunk must hold a valid overlapping pair (e.g. a copy of another).
 #include <cstddef>
 
 #include "physics/contact_params.hpp"
 
-namespace dustagg {
+namespace dustagg::contact_batch {
 
-struct ContactBatch {
+inline constexpr std::size_t lanes = 8;
+enum Field : std::size_t {
   // inputs
-  const double *dx, *dy, *dz;     // x_j - x_i [cm]
-  const double* d2_prev;          // squared centre distance at the previous step [cm^2]
-  const double *ri, *rj;          // radii [cm]
-  const double *dvx, *dvy, *dvz;  // v_j - v_i [cm/s]
-  const double *wix, *wiy, *wiz;  // omega_i [rad/s]
-  const double *wjx, *wjy, *wjz;  // omega_j [rad/s]
+  DX, DY, DZ,     // x_j - x_i [cm]
+  D2P,            // squared centre distance at the previous step [cm^2]
+  RI, RJ,         // radii [cm]
+  DVX, DVY, DVZ,  // v_j - v_i [cm/s]
+  WIX, WIY, WIZ,  // omega_i [rad/s]
+  WJX, WJY, WJZ,  // omega_j [rad/s]
+  n_inputs,
   // outputs
-  double *fx, *fy, *fz;           // force on i [dyn]
-  double *tix, *tiy, *tiz;        // torque on i [dyn cm]
-  double *tjx, *tjy, *tjz;        // torque on j [dyn cm]
+  FX = n_inputs, FY, FZ,  // force on i [dyn]
+  TIX, TIY, TIZ,          // torque on i [dyn cm]
+  TJX, TJY, TJZ,          // torque on j [dyn cm]
+  n_fields
 };
+inline constexpr std::size_t chunk_size = n_fields * lanes;  // doubles per chunk
 
-// Evaluates pairs [0, n) of the batch (all overlapping).
-void paper_contact_batch(const ContactParams& p, const ContactBatch& b, std::size_t n);
+// Entry of pair c (counted over the whole batch) in field f.
+inline constexpr std::size_t at(std::size_t c, Field f) {
+  return c / lanes * chunk_size + f * lanes + c % lanes;
+}
 
-}  // namespace dustagg
+// Evaluates the n_chunks chunks at `batch` (all pairs overlapping).
+void evaluate(const ContactParams& p, double* batch, std::size_t n_chunks);
+
+}  // namespace dustagg::contact_batch

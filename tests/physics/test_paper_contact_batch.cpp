@@ -16,9 +16,12 @@ namespace {
 // 1e-2 (ri + rj), random velocities and spins; some pairs at rest or without
 // spin, so that paper_contact()'s "negligible v_t" and "no spin" branches are
 // taken too. Evaluated by the batch and one by one by paper_contact().
+using namespace dustagg::contact_batch;
+
 struct Case {
   std::vector<ContactInput> in;
-  std::vector<double> f[24];  // the batch's arrays, in ContactBatch order
+  std::vector<double> batch;  // the chunks, the last one padded with copies of pair 0
+  double get(std::size_t k, Field f) const { return batch[at(k, f)]; }
 };
 
 Case make_case(std::size_t n, unsigned seed) {
@@ -26,7 +29,8 @@ Case make_case(std::size_t n, unsigned seed) {
   std::mt19937_64 rng(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0), r(0.5 * r0, 2.0 * r0), ov(1e-6, 1e-2);
   Case c;
-  for (auto& a : c.f) a.assign(n, 0.0);
+  const std::size_t chunks = (n + lanes - 1) / lanes;
+  c.batch.assign(chunks * chunk_size, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     ContactInput in{};
     in.ri = r(rng);
@@ -50,20 +54,15 @@ Case make_case(std::size_t n, unsigned seed) {
     const Vec3 dv = in.vj - in.vi;
     const double vals[15] = {dx.x, dx.y, dx.z, in.d2_prev, in.ri, in.rj, dv.x, dv.y, dv.z,
                              in.wi.x, in.wi.y, in.wi.z, in.wj.x, in.wj.y, in.wj.z};
-    for (int q = 0; q < 15; ++q) c.f[q][k] = vals[q];
+    for (std::size_t q = 0; q < n_inputs; ++q) c.batch[at(k, Field(q))] = vals[q];
     c.in.push_back(in);
   }
+  for (std::size_t k = n; k < chunks * lanes; ++k)
+    for (std::size_t q = 0; q < n_inputs; ++q) c.batch[at(k, Field(q))] = c.batch[at(0, Field(q))];
   return c;
 }
 
-void run_batch(const ContactParams& p, Case& c) {
-  auto* f = c.f;
-  const ContactBatch b{f[0].data(),  f[1].data(),  f[2].data(),  f[3].data(),  f[4].data(),  f[5].data(),
-                       f[6].data(),  f[7].data(),  f[8].data(),  f[9].data(),  f[10].data(), f[11].data(),
-                       f[12].data(), f[13].data(), f[14].data(), f[15].data(), f[16].data(), f[17].data(),
-                       f[18].data(), f[19].data(), f[20].data(), f[21].data(), f[22].data(), f[23].data()};
-  paper_contact_batch(p, b, c.in.size());
-}
+void run_batch(const ContactParams& p, Case& c) { evaluate(p, c.batch.data(), c.batch.size() / chunk_size); }
 
 std::vector<ContactParams> all_switches() {
   std::vector<ContactParams> ps;
@@ -83,15 +82,15 @@ double rel(double a, double b, double scale) { return std::abs(a - b) / scale; }
 }  // namespace
 
 TEST(PaperContactBatch, MatchesThePaperContactKernel) {
-  // 61 pairs: a vector loop, its epilogue and a scalar remainder
+  // 61 pairs: 8 chunks, the last one padded
   Case c = make_case(61, 1234);
   for (const ContactParams& p : all_switches()) {
     run_batch(p, c);
     for (std::size_t k = 0; k < c.in.size(); ++k) {
       const ContactOutput ref = paper_contact(p, c.in[k]);
-      const Vec3 got[3] = {{c.f[15][k], c.f[16][k], c.f[17][k]},
-                           {c.f[18][k], c.f[19][k], c.f[20][k]},
-                           {c.f[21][k], c.f[22][k], c.f[23][k]}};
+      const Vec3 got[3] = {{c.get(k, FX), c.get(k, FY), c.get(k, FZ)},
+                           {c.get(k, TIX), c.get(k, TIY), c.get(k, TIZ)},
+                           {c.get(k, TJX), c.get(k, TJY), c.get(k, TJZ)}};
       const Vec3 want[3] = {ref.force_i, ref.torque_i, ref.torque_j};
       for (int v = 0; v < 3; ++v) {
         const double scale = std::max(norm(want[v]), 1e-300);
@@ -113,15 +112,15 @@ TEST(PaperContactBatch, AgreesBitForBitWithThePaperContactKernel) {
     run_batch(p, c);
     for (std::size_t k = 0; k < c.in.size(); ++k) {
       const ContactOutput ref = paper_contact(p, c.in[k]);
-      EXPECT_EQ(c.f[15][k], ref.force_i.x);
-      EXPECT_EQ(c.f[16][k], ref.force_i.y);
-      EXPECT_EQ(c.f[17][k], ref.force_i.z);
-      EXPECT_EQ(c.f[18][k], ref.torque_i.x);
-      EXPECT_EQ(c.f[19][k], ref.torque_i.y);
-      EXPECT_EQ(c.f[20][k], ref.torque_i.z);
-      EXPECT_EQ(c.f[21][k], ref.torque_j.x);
-      EXPECT_EQ(c.f[22][k], ref.torque_j.y);
-      EXPECT_EQ(c.f[23][k], ref.torque_j.z);
+      EXPECT_EQ(c.get(k, FX), ref.force_i.x);
+      EXPECT_EQ(c.get(k, FY), ref.force_i.y);
+      EXPECT_EQ(c.get(k, FZ), ref.force_i.z);
+      EXPECT_EQ(c.get(k, TIX), ref.torque_i.x);
+      EXPECT_EQ(c.get(k, TIY), ref.torque_i.y);
+      EXPECT_EQ(c.get(k, TIZ), ref.torque_i.z);
+      EXPECT_EQ(c.get(k, TJX), ref.torque_j.x);
+      EXPECT_EQ(c.get(k, TJY), ref.torque_j.y);
+      EXPECT_EQ(c.get(k, TJZ), ref.torque_j.z);
     }
   }
 }
