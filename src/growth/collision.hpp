@@ -13,7 +13,8 @@
 // the rigid rotation of the whole, rigid_motion.hpp) below settle_energy times
 // the energy to dissipate, 1/2 mu v^2 + the binding energy of one contact
 // |U_vdw(h_min)| of two spheres of radius r_ref = <r^3>^(1/3), all
-// the time over a window settle_window -- or until max_time (the paper's fixed
+// the time over a window settle_window, and then no near-contact closing
+// (near_gap, settle_criterion.hpp) -- or until max_time (the paper's fixed
 // 5e-4 s); in fixed mode it always runs max_time. If the result is not one
 // connected piece the pre-collision state is restored and aim and speed are
 // redrawn, up to max_retries times. Finally the centre of mass is moved to the
@@ -52,7 +53,7 @@ struct CollisionSettings {
   double max_time = 5e-4;          // [s] hard cap, the paper's fixed duration
   double settle_window = 2e-6;     // [s]
   double settle_energy = 1e-6;     // internal KE threshold, fraction of 1/2 mu v^2 + |U_vdw(h_min; r_ref, r_ref)| [-]
-  double near_gap = 0.0;           // near-contact check band, fraction of ri + rj (settle_criterion.hpp); 0: off [-]
+  double near_gap = 0.01;          // near-contact check band, fraction of ri + rj (settle_criterion.hpp); 0: off [-]
   std::uint64_t check_every = 200; // steps between settle checks
   double initial_gap = -1.0;       // g0 [cm]; < 0: the smallest monomer radius present
   int max_retries = 10;

@@ -7,7 +7,7 @@
 //               weld = false (true: each fragment, M > 1, one rigid body; monomers stay free)
 //   [monomer]   distribution = "lognormal" | "constant", r0 [cm] = 1e-5, sigma = 0.2
 //   [collision] duration = "settle" | "fixed", max_time [s] = 5e-4,
-//               settle_window [s] = 2e-6, settle_energy = 1e-6, near_gap = 0, check_every = 200,
+//               settle_window [s] = 2e-6, settle_energy = 1e-6, near_gap = 0.01, check_every = 200,
 //               initial_gap [cm] (default: the smallest monomer radius),
 //               max_retries = 10, connect_factor = 1.01
 //   [output]    path = "aggregate.txt", snapshots = false (every stage, library format,

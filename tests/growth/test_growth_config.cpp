@@ -53,6 +53,9 @@ TEST(GrowthConfig, DefaultsAreThePapersSmallRun) {
   EXPECT_EQ(g.plan.radii.sigma, 0.2);
   EXPECT_EQ(g.collision.max_retries, 10);
   EXPECT_EQ(g.collision.connect_factor, 1.01);
+  EXPECT_EQ(g.collision.near_gap, 0.01);  // the near-contact check is on (results/validation)
+  EXPECT_EQ(read("[collision]\nnear_gap = 0\n").collision.near_gap, 0.0);
+  EXPECT_EQ(read("[collision]\nnear_gap = 0.05\n").collision.near_gap, 0.05);
 }
 
 TEST(GrowthConfig, ValuesAreRead) {
@@ -103,6 +106,7 @@ TEST(GrowthConfig, BadValuesNameTheirKey) {
   EXPECT_TRUE(fails_naming("[collision]\nmax_retries = -1\n", "collision.max_retries"));
   EXPECT_TRUE(fails_naming("[collision]\nconnect_factor = 0.5\n", "collision.connect_factor"));
   EXPECT_TRUE(fails_naming("[collision]\ncheck_every = 0\n", "collision.check_every"));
+  EXPECT_TRUE(fails_naming("[collision]\nnear_gap = -0.01\n", "collision.near_gap"));
   EXPECT_TRUE(fails_naming("[monomer]\nr0 = -1e-5\n", "monomer.r0"));
   EXPECT_TRUE(fails_naming("[output]\npath = \"\"\n", "output.path"));
 }
