@@ -73,13 +73,9 @@ ContactSet contact_set(const std::vector<Vec3>& pos, const std::vector<double>& 
 
 using CriterionSpec = SettleParams;
 
-struct Args {
-  std::string out, config_file;
-  int seeds = 1, first_seed = 1;
-  std::uint32_t settle_until = 0;
+struct Args : bench::CommonArgs {
   double snapshot_every = 1e-6;
   std::vector<CriterionSpec> criteria;
-  std::vector<std::string> sets;
 };
 
 double parse_number(const std::string& key, const std::string& text) {
@@ -92,17 +88,13 @@ double parse_number(const std::string& key, const std::string& text) {
 Args parse(int argc, char** argv) {
   Args a;
   for (int i = 1; i < argc; ++i) {
+    if (bench::parse_common(a, argc, argv, i)) continue;
     const std::string s = argv[i];
     auto value = [&]() -> std::string {
       if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
       return argv[++i];
     };
-    if (s == "--out") a.out = value();
-    else if (s == "--seeds") a.seeds = std::atoi(value().c_str());
-    else if (s == "--first-seed") a.first_seed = std::atoi(value().c_str());
-    else if (s == "--set") a.sets.push_back(value());
-    else if (s == "--settle-until") a.settle_until = static_cast<std::uint32_t>(std::atoi(value().c_str()));
-    else if (s == "--snapshot-every") a.snapshot_every = parse_number(s, value());
+    if (s == "--snapshot-every") a.snapshot_every = parse_number(s, value());
     else if (s == "--criterion") {
       const std::string v = value();  // ENERGY,WINDOW[,NEAR_GAP]
       const auto c1 = v.find(',');
@@ -114,14 +106,12 @@ Args parse(int argc, char** argv) {
       c.window = parse_number(s + " window", v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1));
       if (c2 != std::string::npos) c.near_gap = parse_number(s + " near_gap", v.substr(c2 + 1));
       a.criteria.push_back(c);
-    } else if (!s.empty() && s[0] != '-') a.config_file = s;
-    else
+    } else
       throw ConfigError("argument", s,
-                        "--out DIR, --seeds S, --first-seed F, --settle-until N0, --criterion E,W, --snapshot-every DT, "
+                        "--out DIR, --seeds S, --first-seed F, --settle-until N0, --criterion E,W[,G], --snapshot-every DT, "
                         "--set key=value, CONFIG.toml");
   }
-  if (a.out.empty()) throw ConfigError("--out", "(missing)", "a directory for the grown aggregates");
-  if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
+  bench::check_common(a);
   if (a.criteria.empty())
     for (double g : {0.0, 0.01})
       for (double e : {1e-6, 1e-8, 1e-9, 1e-10})
@@ -265,37 +255,13 @@ std::pair<std::string, std::string> run_seed(const Args& args, int seed, const s
     watcher.emplace(args.criteria, args.snapshot_every);  // for the next collision
   };
   const auto t0 = std::chrono::steady_clock::now();
-  std::optional<GrowthState> start;
-  if (args.settle_until > 0) {
-    if (args.settle_until % plan.M != 0 || args.settle_until >= plan.N)
-      throw ConfigError("--settle-until", std::to_string(args.settle_until),
-                        "must be a multiple of growth.M and smaller than growth.N");
-    GrowthPlan first = plan;
-    first.C = args.settle_until / plan.M;
-    first.N = first.C * plan.M;
-    CollisionSettings settle = g.collision;
-    settle.fixed_duration = false;
-    start = grow(first, g.engine, settle);
-    watcher.emplace(args.criteria, args.snapshot_every);
-  }
+  std::optional<GrowthState> start = bench::settle_start(*su, args.settle_until);
+  if (start) watcher.emplace(args.criteria, args.snapshot_every);
   const GrowthState st = grow(plan, g.engine, g.collision, cb, std::move(start));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::ordered_json j;
-  j["program"] = "dustagg settle_criteria (fixed-duration growth watched by settle criteria)";
-  j["complete"] = true;
-  j["settle_until"] = args.settle_until;
-  j["seed"] = plan.seed;
-  j["N"] = plan.N;
-  j["M"] = plan.M;
-  j["C"] = plan.C;
-  j["wall_time_s"] = wall;
-  j["config"] = to_json(su->cfg.resolved());
-  auto recs = nlohmann::ordered_json::array();
-  for (const auto& r : st.records) recs.push_back(io::to_json(r));
-  j["collisions"] = recs;
-  j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
-  io::write_aggregate(path, st.aggregate, j);
+  bench::write_study_aggregate(path, "dustagg settle_criteria (fixed-duration growth watched by settle criteria)", *su, st,
+                               wall, args.settle_until);
   return {rows.str(), late.str()};
 }
 

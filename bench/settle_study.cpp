@@ -60,31 +60,14 @@ std::set<std::pair<std::size_t, std::size_t>> contact_set(const SphereStore& s, 
   return c;
 }
 
-struct Args {
-  std::string out, config_file;
-  int seeds = 1, first_seed = 1;
-  std::uint32_t settle_until = 0;  // grow with the settle criterion alone up to this N, then compare
-  std::vector<std::string> sets;
-};
+using Args = bench::CommonArgs;
 
 Args parse(int argc, char** argv) {
   Args a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
-      return argv[++i];
-    };
-    if (s == "--out") a.out = value();
-    else if (s == "--seeds") a.seeds = std::atoi(value().c_str());
-    else if (s == "--first-seed") a.first_seed = std::atoi(value().c_str());
-    else if (s == "--set") a.sets.push_back(value());
-    else if (s == "--settle-until") a.settle_until = static_cast<std::uint32_t>(std::atoi(value().c_str()));
-    else if (!s.empty() && s[0] != '-') a.config_file = s;
-    else throw ConfigError("argument", s, "--out DIR, --seeds S, --first-seed F, --settle-until N0, --set key=value, CONFIG.toml");
-  }
-  if (a.out.empty()) throw ConfigError("--out", "(missing)", "a directory for the grown aggregates");
-  if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
+  for (int i = 1; i < argc; ++i)
+    if (!bench::parse_common(a, argc, argv, i))
+      throw ConfigError("argument", argv[i], "--out DIR, --seeds S, --first-seed F, --settle-until N0, --set key=value, CONFIG.toml");
+  bench::check_common(a);
   return a;
 }
 
@@ -127,35 +110,13 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
     }
   };
   const auto t0 = std::chrono::steady_clock::now();
-  std::optional<GrowthState> start;
-  if (args.settle_until > 0) {  // the first stages by the settle criterion alone (not compared)
-    if (args.settle_until % plan.M != 0 || args.settle_until >= plan.N)
-      throw ConfigError("--settle-until", std::to_string(args.settle_until),
-                        "must be a multiple of growth.M and smaller than growth.N");
-    GrowthPlan first = plan;
-    first.C = args.settle_until / plan.M;
-    first.N = first.C * plan.M;
-    start = grow(first, g.engine, settle);
-    cb.on_stage(*start);  // the shadow of the first compared collision
-  }
+  std::optional<GrowthState> start = bench::settle_start(*su, args.settle_until);
+  if (start) cb.on_stage(*start);  // the shadow of the first compared collision
   const GrowthState st = grow(plan, g.engine, g.collision, cb, std::move(start));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  nlohmann::ordered_json j;
-  j["program"] = "dustagg settle_study (fixed-duration growth; wall time includes the settle shadow runs)";
-  j["complete"] = true;
-  j["settle_until"] = args.settle_until;  // > 0: the first settle_until monomers grown by the settle criterion alone
-  j["seed"] = plan.seed;
-  j["N"] = plan.N;
-  j["M"] = plan.M;
-  j["C"] = plan.C;
-  j["wall_time_s"] = wall;
-  j["config"] = to_json(su->cfg.resolved());
-  auto recs = nlohmann::ordered_json::array();
-  for (const auto& r : st.records) recs.push_back(io::to_json(r));
-  j["collisions"] = recs;
-  j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
-  io::write_aggregate(path, st.aggregate, j);
+  bench::write_study_aggregate(path, "dustagg settle_study (fixed-duration growth; wall time includes the settle shadow runs)",
+                               *su, st, wall, args.settle_until);
   return rows.str();
 }
 
