@@ -37,7 +37,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -53,23 +52,16 @@
 #include "io/atomic_file.hpp"
 #include "io/growth_records.hpp"
 #include "io/json_util.hpp"
+#include "contact_sets.hpp"
 #include "study_setup.hpp"
 
 using namespace dustagg;
 
 namespace {
 
-using ContactSet = std::set<std::pair<std::size_t, std::size_t>>;
-
-ContactSet contact_set(const std::vector<Vec3>& pos, const std::vector<double>& radius, double factor) {
-  ContactSet c;
-  for (std::size_t i = 0; i < pos.size(); ++i)
-    for (std::size_t j = i + 1; j < pos.size(); ++j) {
-      const double lim = factor * (radius[i] + radius[j]);
-      if (norm2(pos[j] - pos[i]) < lim * lim) c.insert({i, j});
-    }
-  return c;
-}
+using bench::contact_change;
+using bench::contact_set;
+using bench::ContactSet;
 
 using CriterionSpec = SettleParams;
 
@@ -122,14 +114,15 @@ Args parse(int argc, char** argv) {
 // What the criteria and the snapshots saw of the last attempt of one collision.
 class Watcher {
  public:
-  Watcher(const std::vector<CriterionSpec>& specs, double snapshot_every) : specs_(specs), every_(snapshot_every) {}
+  Watcher(const std::vector<CriterionSpec>& specs, double snapshot_every, double connect_factor)
+      : specs_(specs), every_(snapshot_every), connect_factor_(connect_factor) {}
 
   void operator()(const CollisionCheck& c) {
     if (!started_ || c.attempt != attempt_) start(c);
     const SphereStore& s = *c.spheres;
     for (std::size_t k = 0; k < specs_.size(); ++k) {
       if (stops_[k]) continue;
-      if (criteria_[k].observe(c)) stops_[k] = Stop{c.time, c.steps, s.pos, is_connected(s, 1.01)};
+      if (criteria_[k].observe(c)) stops_[k] = Stop{c.time, c.steps, s.pos, is_connected(s, connect_factor_)};
     }
     if (c.time >= next_snapshot_) {
       snapshots_.push_back({c.time, s.pos});
@@ -164,6 +157,7 @@ class Watcher {
 
   std::vector<CriterionSpec> specs_;
   double every_;
+  double connect_factor_;  // the contact graph of the connectivity test (collision.connect_factor)
   bool started_ = false;
   std::uint32_t attempt_ = 0;
   std::vector<SettleCriterion> criteria_;
@@ -206,25 +200,21 @@ std::pair<std::string, std::string> run_seed(const Args& args, int seed, const s
         const auto& stop = watcher->stops()[k];
         double t_stop = rec.simulated_time, disp = 0.0;
         std::uint64_t steps = rec.steps;  // the fixed run's steps (all attempts)
-        std::size_t made = 0, broken = 0, touch_made = 0, touch_broken = 0;
+        bench::ContactChange ch, touch;
         bool connected = true;
         if (stop) {
           t_stop = stop->time;
           steps = rec.steps - (static_cast<std::uint64_t>(std::llround(rec.simulated_time / rec.dt)) - stop->steps);
           disp = non_rigid_displacement(stop->pos, fin.pos) / r0;
-          const ContactSet sc = contact_set(stop->pos, fin.radius, factor);
-          for (const auto& c : fin_c) made += sc.count(c) == 0;
-          for (const auto& c : sc) broken += fin_c.count(c) == 0;
+          ch = contact_change(contact_set(stop->pos, fin.radius, factor), fin_c);
+          touch = contact_change(contact_set(stop->pos, fin.radius, 1.0), fin_touch);
           connected = stop->connected;
-          const ContactSet st_touch = contact_set(stop->pos, fin.radius, 1.0);
-          for (const auto& c : fin_touch) touch_made += st_touch.count(c) == 0;
-          for (const auto& c : st_touch) touch_broken += fin_touch.count(c) == 0;
         }
         char line[512];
         std::snprintf(line, sizeof line, "%d,%u,%zu,%.6g,%.6g,%llu,%u,%.6g,%g,%g,%g,%d,%.6g,%llu,%.6g,%zu,%zu,%zu,%zu,%d\n", seed,
                       rec.index, fin.size(), rec.speed, rec.dt, static_cast<unsigned long long>(rec.steps), rec.retries,
                       t_struct, args.criteria[k].energy, args.criteria[k].window, args.criteria[k].near_gap, stop ? 1 : 0, t_stop,
-                      static_cast<unsigned long long>(steps), disp, made, broken, touch_made, touch_broken,
+                      static_cast<unsigned long long>(steps), disp, ch.made, ch.broken, touch.made, touch.broken,
                       connected ? 1 : 0);
         rows << line;
       }
@@ -252,11 +242,11 @@ std::pair<std::string, std::string> run_seed(const Args& args, int seed, const s
       std::fprintf(stderr, "[settle_criteria seed %d] collision %u N=%zu v=%.3g cm/s t_struct=%.3g s\n", seed, rec.index,
                    fin.size(), rec.speed, t_struct);
     }
-    watcher.emplace(args.criteria, args.snapshot_every);  // for the next collision
+    watcher.emplace(args.criteria, args.snapshot_every, factor);  // for the next collision
   };
   const auto t0 = std::chrono::steady_clock::now();
   std::optional<GrowthState> start = bench::settle_start(*su, args.settle_until);
-  if (start) watcher.emplace(args.criteria, args.snapshot_every);
+  if (start) watcher.emplace(args.criteria, args.snapshot_every, factor);
   const GrowthState st = grow(plan, g.engine, g.collision, cb, std::move(start));
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 

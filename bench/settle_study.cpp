@@ -28,7 +28,6 @@
 #include <filesystem>
 #include <fstream>
 #include <optional>
-#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -44,21 +43,12 @@
 #include "io/json_util.hpp"
 #include "io/library_file.hpp"
 #include "io/read_growth_config.hpp"
+#include "contact_sets.hpp"
 #include "study_setup.hpp"
 
 using namespace dustagg;
 
 namespace {
-
-std::set<std::pair<std::size_t, std::size_t>> contact_set(const SphereStore& s, double factor) {
-  std::set<std::pair<std::size_t, std::size_t>> c;
-  for (std::size_t i = 0; i < s.size(); ++i)
-    for (std::size_t j = i + 1; j < s.size(); ++j) {
-      const double lim = factor * (s.radius[i] + s.radius[j]);
-      if (norm2(s.pos[j] - s.pos[i]) < lim * lim) c.insert({i, j});
-    }
-  return c;
-}
 
 using Args = bench::CommonArgs;
 
@@ -89,14 +79,13 @@ std::string run_seed(const Args& args, int seed, const std::string& path) {
       const CollisionRecord& ra = shadow->second;
       const CollisionRecord& rb = st.records.back();
       const double disp = non_rigid_displacement(a.pos, st.aggregate.pos) / plan.radii.r0;
-      const auto ca = contact_set(a, settle.connect_factor), cb2 = contact_set(st.aggregate, settle.connect_factor);
-      std::size_t made = 0, broken = 0;
-      for (const auto& c : cb2) made += ca.count(c) == 0;
-      for (const auto& c : ca) broken += cb2.count(c) == 0;
+      const bench::ContactChange ch =
+          bench::contact_change(bench::contact_set(a.pos, a.radius, settle.connect_factor),
+                                bench::contact_set(st.aggregate.pos, st.aggregate.radius, settle.connect_factor));
       char line[512];
       std::snprintf(line, sizeof line, "| %d | %u | %zu | %.3g | %.3g | %llu | %llu | %u/%u | %.2e | %zu | %zu |\n", seed,
                     rb.index, a.size(), ra.speed, ra.simulated_time, static_cast<unsigned long long>(ra.steps),
-                    static_cast<unsigned long long>(rb.steps), ra.retries, rb.retries, disp, made, broken);
+                    static_cast<unsigned long long>(rb.steps), ra.retries, rb.retries, disp, ch.made, ch.broken);
       rows << line;
       std::fputs(line, stdout);
       std::fflush(stdout);

@@ -26,20 +26,18 @@
 #include "growth/rigid_motion.hpp"
 #include "io/library_file.hpp"
 #include "io/read_growth_config.hpp"
+#include "contact_sets.hpp"
 #include "study_setup.hpp"
 
 using namespace dustagg;
 
 namespace {
 
+// Pairs in contact (d < factor (ri + rj)) in one end state and not in the other.
 std::size_t contacts_differing(const SphereStore& a, const SphereStore& b, double factor) {
-  std::size_t n = 0;
-  for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = i + 1; j < a.size(); ++j) {
-      const double lim = factor * (a.radius[i] + a.radius[j]);
-      n += (norm2(a.pos[j] - a.pos[i]) < lim * lim) != (norm2(b.pos[j] - b.pos[i]) < lim * lim);
-    }
-  return n;
+  const bench::ContactChange ch =
+      bench::contact_change(bench::contact_set(a.pos, a.radius, factor), bench::contact_set(b.pos, a.radius, factor));
+  return ch.made + ch.broken;
 }
 
 struct Tally {

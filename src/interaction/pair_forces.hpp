@@ -109,6 +109,9 @@ class PairForces {
   // A far row (no contacts possible): pass 1 and the non-contact sums.
   void far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p, double gap_cutoff,
                Vec3* force);
+  // Pass 3's non-contact part for a row staged at off: subtracts each
+  // partner's force from force[j] in partner order and returns their sum (the force on i).
+  Vec3 sum_noncontact(const std::uint32_t* js, std::size_t m, std::size_t off, Vec3* force) const;
 
   struct Packed {
     double x, y, z, r;
@@ -244,17 +247,8 @@ inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_
   // pass 3: accumulate row by row, in partner order
   Vec3* force = s.force.data();
   Vec3* torque = s.torque.data();
-  const double* __restrict fx = fx_.data();
-  const double* __restrict fy = fy_.data();
-  const double* __restrict fz = fz_.data();
   for (const BlockRow& r : block_) {
-    const std::uint32_t* __restrict js = r.js;
-    Vec3 fi{};
-    for (std::size_t k = 0; k < r.m; ++k) {  // non-contact (zero for contacts), branch-free
-      const Vec3 f{fx[r.off + k], fy[r.off + k], fz[r.off + k]};
-      fi += f;
-      force[js[k]] -= f;
-    }
+    Vec3 fi = sum_noncontact(r.js, r.m, r.off, force);
     for (std::size_t c = r.c0; c < r.c1; ++c) {
       const std::uint32_t j = batch_j_[c];
       const double* q = b + at(c, FX) - FX * lanes;  // field f of this contact at q[f * lanes]
@@ -274,17 +268,21 @@ inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_
 inline void PairForces::far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p,
                                 double gap_cutoff, Vec3* force) {
   stage(i, partners, p, gap_cutoff, 0);
-  const std::uint32_t* __restrict js = partners.data();
-  const double* __restrict fx = fx_.data();
-  const double* __restrict fy = fy_.data();
-  const double* __restrict fz = fz_.data();
+  force[i] += sum_noncontact(partners.data(), partners.size(), 0, force);
+}
+
+inline Vec3 PairForces::sum_noncontact(const std::uint32_t* __restrict js, std::size_t m, std::size_t off,
+                                       Vec3* force) const {
+  const double* __restrict fx = fx_.data() + off;
+  const double* __restrict fy = fy_.data() + off;
+  const double* __restrict fz = fz_.data() + off;
   Vec3 fi{};
-  for (std::size_t k = 0; k < partners.size(); ++k) {
+  for (std::size_t k = 0; k < m; ++k) {  // zero for contacts: branch-free
     const Vec3 f{fx[k], fy[k], fz[k]};
     fi += f;
     force[js[k]] -= f;
   }
-  force[i] += fi;
+  return fi;
 }
 
 template <class PairSource>
