@@ -25,7 +25,9 @@ struct Errors {
 };
 
 Errors cutoff_error(SphereStore s, const ContactParams& p, double gap_cutoff, double r0) {
-  compute_pair_forces(s, p, no_cutoff, AllPairs{});
+  AllPairs all;
+  all.update(s);
+  compute_pair_forces(s, p, no_cutoff, all);
   const std::vector<Vec3> exact = s.force;
   VerletList list(gap_cutoff, 0.5 * s.max_radius());
   list.build(s);
@@ -114,7 +116,7 @@ int main() {
       std::printf("%s N = %zu\n\n| far_gap |", kind == 0 ? "compact fcc" : "porous BPCA", n);
       for (double m : moves) std::printf(" %g |", m);
       std::printf("\n|---|---|---|---|---|\n");
-      for (double g : {1.5, 2.0, 3.0, 4.0}) {
+      for (double g : {0.5, 1.0, 1.5, 2.0, 3.0, 4.0}) {
         std::printf("| %g |", g);
         for (double m : moves) std::printf(" %.1e |", hold_error(s, p, 9.0 * rr, g * rr, m * rr, r0));
         std::printf("\n");

@@ -21,6 +21,7 @@
 #include <cstdint>
 #include <limits>
 #include <span>
+#include <stdexcept>
 #include <vector>
 
 #include "physics/contact_params.hpp"
@@ -290,6 +291,8 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
                                     const PairSource& source, bool refresh_far) {
   const std::size_t n = s.size();
   PairForceResult res;
+  // a source not updated for this sphere set would silently drop pairs
+  if (n >= 2 && source.rows() != n) throw std::logic_error("PairForces: pair source not built for this sphere set");
   pack(s, source.longest_row());
   const std::uint32_t rows = n < 2 ? 0 : source.rows();
   if (source.has_far()) {

@@ -19,6 +19,20 @@ SphereStore aggregate(int kind, std::size_t n) {
 }
 }  // namespace
 
+// A pair source that was never built for the spheres would silently offer no
+// pairs (zero forces); the force loop refuses it instead.
+TEST(PairSearch, ForcesRefuseASourceNotBuiltForTheSpheres) {
+  SphereStore a = aggregate(1, 30);
+  const ContactParams p;
+  EXPECT_THROW(compute_pair_forces(a, p, no_cutoff, AllPairs{}), std::logic_error);
+  EXPECT_THROW(compute_pair_forces(a, p, 1e-4, VerletList(1e-4, 1e-6)), std::logic_error);
+  AllPairs all;
+  all.update(a);
+  EXPECT_NO_THROW(compute_pair_forces(a, p, no_cutoff, all));
+  SphereStore b = aggregate(1, 31);  // built for 30 spheres, offered 31
+  EXPECT_THROW(compute_pair_forces(b, p, no_cutoff, all), std::logic_error);
+}
+
 // The list only decides which pairs are visited; the cutoff itself is applied
 // in the force loop, so list and all-pairs with the same cutoff agree bit for bit.
 TEST(PairSearch, VerletListEqualsAllPairsWithTheSameCutoffExactly) {
