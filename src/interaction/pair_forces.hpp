@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <span>
 #include <stdexcept>
@@ -42,6 +43,12 @@ struct PairForceResult {
 // Hash of one contact (i < j); summed (mod 2^64) over contacts it identifies
 // the contact set, so that a contact made and another broken in the same
 // step still change it.
+// Four doubles in one vector register (x, y, z, 0): the force loop keeps its
+// per-sphere sums in these, so that each scatter to a partner is one vector
+// load, add and store instead of three scalar ones. Lane for lane the same
+// additions in the same order as on Vec3, so the sums are the same bit for bit.
+using Acc4 = double __attribute__((vector_size(32)));
+
 inline std::uint64_t contact_hash(std::uint32_t i, std::uint32_t j) {
   std::uint64_t z = (static_cast<std::uint64_t>(i) << 32 | j) + 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -106,17 +113,19 @@ class PairForces {
   std::size_t list_contacts(std::uint32_t i, std::span<const std::uint32_t> partners, const SphereStore& s,
                             std::size_t off, std::size_t nc);
   // Passes 2 and 3 for the block's rows; empties the block.
-  void flush(SphereStore& s, const ContactParams& p, std::size_t nc, PairForceResult& res);
+  void flush(const ContactParams& p, std::size_t nc, PairForceResult& res);
   // A far row (no contacts possible): pass 1 and the non-contact sums.
   void far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p, double gap_cutoff,
-               Vec3* force);
+               Acc4* force);
   // Pass 3's non-contact part for a row staged at off: subtracts each
-  // partner's force from force[j] in partner order and returns their sum (the force on i).
-  Vec3 sum_noncontact(const std::uint32_t* js, std::size_t m, std::size_t off, Vec3* force) const;
+  // partner's force from force[j] in partner order and returns their sum (the force on i) in fi.
+  // (An out-parameter: a vector return value would depend on the target's ABI.)
+  void sum_noncontact(const std::uint32_t* js, std::size_t m, std::size_t off, Acc4* force, Acc4& fi) const;
 
   struct Packed {
     double x, y, z, r;
   };
+  static_assert(sizeof(Packed) == sizeof(Acc4));
   struct BlockRow {
     std::uint32_t i;
     const std::uint32_t* js;
@@ -133,7 +142,8 @@ class PairForces {
   std::vector<std::uint32_t> batch_j_;            // partner j of each batch entry
   std::size_t block_cap_ = 0, batch_cap_ = 0;
   std::vector<BlockRow> block_;
-  std::vector<Vec3> far_force_;                   // forces of the far pairs at their last refresh
+  std::vector<Acc4> far_force_;                   // forces of the far pairs at their last refresh
+  std::vector<Acc4> force_, torque_;              // the sums, copied to the store at the end
 };
 
 // Convenience for one-off evaluations (tests, studies).
@@ -180,8 +190,29 @@ inline void PairForces::stage(std::uint32_t i, std::span<const std::uint32_t> pa
   const Packed pi = packed[i];
   const double ri = pi.r, ri3 = ri * ri * ri;
   // pass 0: gather the partners into contiguous arrays (the vectoriser
-  // will not emit gathers on every target, and measured slower with them)
-  for (std::size_t k = 0; k < m; ++k) {
+  // will not emit gathers on every target, and measured slower with them):
+  // four partners' (x, y, z, r) at a time, as four vector loads transposed
+  std::size_t k0 = 0;
+  for (; k0 + 4 <= m; k0 += 4) {
+    Acc4 q0, q1, q2, q3;
+    std::memcpy(&q0, &packed[js[k0]], sizeof q0);
+    std::memcpy(&q1, &packed[js[k0 + 1]], sizeof q1);
+    std::memcpy(&q2, &packed[js[k0 + 2]], sizeof q2);
+    std::memcpy(&q3, &packed[js[k0 + 3]], sizeof q3);
+    const Acc4 t0 = __builtin_shufflevector(q0, q1, 0, 4, 2, 6);  // x0 x1 z0 z1
+    const Acc4 t1 = __builtin_shufflevector(q0, q1, 1, 5, 3, 7);  // y0 y1 r0 r1
+    const Acc4 t2 = __builtin_shufflevector(q2, q3, 0, 4, 2, 6);
+    const Acc4 t3 = __builtin_shufflevector(q2, q3, 1, 5, 3, 7);
+    const Acc4 X = __builtin_shufflevector(t0, t2, 0, 1, 4, 5);
+    const Acc4 Z = __builtin_shufflevector(t0, t2, 2, 3, 6, 7);
+    const Acc4 Y = __builtin_shufflevector(t1, t3, 0, 1, 4, 5);
+    const Acc4 R = __builtin_shufflevector(t1, t3, 2, 3, 6, 7);
+    std::memcpy(gx + k0, &X, sizeof X);
+    std::memcpy(gy + k0, &Y, sizeof Y);
+    std::memcpy(gz + k0, &Z, sizeof Z);
+    std::memcpy(gr + k0, &R, sizeof R);
+  }
+  for (std::size_t k = k0; k < m; ++k) {
     const Packed q = packed[js[k]];
     gx[k] = q.x;
     gy[k] = q.y;
@@ -235,7 +266,7 @@ inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const st
   return nc;
 }
 
-inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_t nc, PairForceResult& res) {
+inline void PairForces::flush(const ContactParams& p, std::size_t nc, PairForceResult& res) {
   using namespace contact_batch;
   double* b = batch_.data();
   if (nc > 0) {
@@ -246,18 +277,19 @@ inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_
     evaluate(p, b, padded / lanes);
   }
   // pass 3: accumulate row by row, in partner order
-  Vec3* force = s.force.data();
-  Vec3* torque = s.torque.data();
+  Acc4* force = force_.data();
+  Acc4* torque = torque_.data();
   for (const BlockRow& r : block_) {
-    Vec3 fi = sum_noncontact(r.js, r.m, r.off, force);
+    Acc4 fi;
+    sum_noncontact(r.js, r.m, r.off, force, fi);
     for (std::size_t c = r.c0; c < r.c1; ++c) {
       const std::uint32_t j = batch_j_[c];
       const double* q = b + at(c, FX) - FX * lanes;  // field f of this contact at q[f * lanes]
-      const Vec3 f{q[FX * lanes], q[FY * lanes], q[FZ * lanes]};
+      const Acc4 f{q[FX * lanes], q[FY * lanes], q[FZ * lanes], 0.0};
       fi += f;
       force[j] -= f;
-      torque[r.i] += Vec3{q[TIX * lanes], q[TIY * lanes], q[TIZ * lanes]};
-      torque[j] += Vec3{q[TJX * lanes], q[TJY * lanes], q[TJZ * lanes]};
+      torque[r.i] += Acc4{q[TIX * lanes], q[TIY * lanes], q[TIZ * lanes], 0.0};
+      torque[j] += Acc4{q[TJX * lanes], q[TJY * lanes], q[TJZ * lanes], 0.0};
       res.signature += contact_hash(r.i, j);
     }
     res.contacts += static_cast<std::uint32_t>(r.c1 - r.c0);
@@ -267,23 +299,24 @@ inline void PairForces::flush(SphereStore& s, const ContactParams& p, std::size_
 }
 
 inline void PairForces::far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p,
-                                double gap_cutoff, Vec3* force) {
+                                double gap_cutoff, Acc4* force) {
   stage(i, partners, p, gap_cutoff, 0);
-  force[i] += sum_noncontact(partners.data(), partners.size(), 0, force);
+  Acc4 fi;
+  sum_noncontact(partners.data(), partners.size(), 0, force, fi);
+  force[i] += fi;
 }
 
-inline Vec3 PairForces::sum_noncontact(const std::uint32_t* __restrict js, std::size_t m, std::size_t off,
-                                       Vec3* force) const {
+inline void PairForces::sum_noncontact(const std::uint32_t* __restrict js, std::size_t m, std::size_t off,
+                                       Acc4* force, Acc4& fi) const {
   const double* __restrict fx = fx_.data() + off;
   const double* __restrict fy = fy_.data() + off;
   const double* __restrict fz = fz_.data() + off;
-  Vec3 fi{};
+  fi = Acc4{};
   for (std::size_t k = 0; k < m; ++k) {  // zero for contacts: branch-free
-    const Vec3 f{fx[k], fy[k], fz[k]};
+    const Acc4 f{fx[k], fy[k], fz[k], 0.0};
     fi += f;
     force[js[k]] -= f;
   }
-  return fi;
 }
 
 template <class PairSource>
@@ -297,20 +330,20 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
   const std::uint32_t rows = n < 2 ? 0 : source.rows();
   if (source.has_far()) {
     if (refresh_far || far_force_.size() != n) {
-      far_force_.assign(n, Vec3{});
+      far_force_.assign(n, Acc4{});
       for (std::uint32_t i = 0; i < rows; ++i) far_row(i, source.far_row(i), p, gap_cutoff, far_force_.data());
     }
-    s.force = far_force_;
+    force_ = far_force_;
   } else {
-    for (auto& f : s.force) f = {};
+    force_.assign(n, Acc4{});
   }
-  for (auto& t : s.torque) t = {};
+  torque_.assign(n, Acc4{});
   block_.clear();
   std::size_t off = 0, nc = 0;
   for (std::uint32_t i = 0; i < rows; ++i) {
     const std::span<const std::uint32_t> partners = source.row(i);
     if (!block_.empty() && (off + partners.size() > block_cap_ || nc >= block_contacts)) {
-      flush(s, p, nc, res);
+      flush(p, nc, res);
       off = nc = 0;
     }
     stage(i, partners, p, gap_cutoff, off);
@@ -319,7 +352,13 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
     block_.push_back({i, partners.data(), partners.size(), off, c0, nc});
     off += partners.size();
   }
-  flush(s, p, nc, res);
+  flush(p, nc, res);
+  s.force.resize(n);
+  s.torque.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    s.force[i] = {force_[i][0], force_[i][1], force_[i][2]};
+    s.torque[i] = {torque_[i][0], torque_[i][1], torque_[i][2]};
+  }
   return res;
 }
 
