@@ -45,7 +45,12 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
   return j;
 }
 
-std::optional<GrowthState> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
+struct Checkpoint {
+  GrowthState state;
+  double wall = 0.0;  // wall time of the runs that made it [s]
+};
+
+std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
   namespace fs = std::filesystem;
   if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
   std::ifstream in(partial + ".json");
@@ -53,7 +58,9 @@ std::optional<GrowthState> load_checkpoint(const std::string& partial, const Gro
   if (nlohmann::json(opt.config) != j.at("config"))
     throw ConfigError("--resume", "\"" + partial + "\"",
                       "the checkpoint was made with a different configuration; remove it or run without --resume");
-  GrowthState st;
+  Checkpoint cp;
+  GrowthState& st = cp.state;
+  cp.wall = j.value("wall_time_s", 0.0);
   st.aggregate = io::read_aggregate_state(partial, density);
   st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
   for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
@@ -65,7 +72,7 @@ std::optional<GrowthState> load_checkpoint(const std::string& partial, const Gro
                       "the checkpoint's state (" + std::to_string(st.aggregate.size()) +
                           " spheres) and metadata (" + std::to_string(st.projectiles_used) +
                           " projectiles) disagree: it was torn by a crash; remove it and start again");
-  return st;
+  return cp;
 }
 
 }  // namespace
@@ -81,13 +88,17 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (library) plan.library = &*library;
 
   std::optional<GrowthState> resume;
+  double wall_before = 0.0;  // of the runs that made the checkpoint: wall_time_s is the total
   if (opt.resume) {
-    resume = load_checkpoint(partial, opt, g.engine.density);
+    if (std::optional<Checkpoint> cp = load_checkpoint(partial, opt, g.engine.density)) {
+      resume = std::move(cp->state);
+      wall_before = cp->wall;
+    }
     if (resume && keep_stages)
       throw ConfigError("--resume", "\"" + partial + "\"", "cannot resume a run that keeps every stage; start it again");
     if (resume && !opt.quiet)
-      std::fprintf(stderr, "%s resuming from %s after %u of %u projectiles\n", opt.label.c_str(), partial.c_str(),
-                   resume->projectiles_used, plan.C);
+      std::fprintf(stderr, "%s resuming from %s after %u of %u projectiles (%.1f s of wall time before)\n",
+                   opt.label.c_str(), partial.c_str(), resume->projectiles_used, plan.C, wall_before);
   }
 
   const double first_projectile = resume ? resume->projectiles_used : 1.0;  // ETA: from this run's own pace
@@ -95,7 +106,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
-    if (st.projectiles_used < plan.C) io::write_aggregate(partial, st.aggregate, metadata(g, opt, st, wall, false));
+    if (st.projectiles_used < plan.C)
+      io::write_aggregate(partial, st.aggregate, metadata(g, opt, st, wall_before + wall, false));
     if (opt.quiet || st.records.empty()) return;
     const CollisionRecord& r = st.records.back();
     // cost of a collision ~ spheres in it: projectiles p < P weigh sum p (in M units)
@@ -113,7 +125,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
-  io::write_aggregate(g.output, res.state.aggregate, metadata(g, opt, res.state, res.wall_seconds, true));
+  io::write_aggregate(g.output, res.state.aggregate,
+                      metadata(g, opt, res.state, wall_before + res.wall_seconds, true));
   if (g.snapshots && keep_stages)
     io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
   std::filesystem::remove(partial);
