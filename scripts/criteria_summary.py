@@ -13,6 +13,12 @@ piece), how many stops come before the structure is final (t_stop < t_struct,
 the time after which the fixed run's structure stayed within 0.01 r0 of final
 with the final contact set), and the cost: steps saved against the fixed
 duration and the mean t_stop.
+
+Then, for every criterion against the first one listed (the reference,
+normally the energy criterion alone), where its extra simulated time goes:
+the summed t_stop beyond the reference's on collisions in which it makes
+touching pairs that the reference leaves for after its stop ("useful"),
+and on the others (the price of checking).
 """
 import argparse
 import glob
@@ -64,6 +70,34 @@ def main():
               f"{int(r['touch_made'].sum())} / {int(r['touch_broken'].sum())} | "
               f"{int((r['connected'] == 0).sum())} | {int(before.sum())} ({np.mean(before):.3f}) | "
               f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.0f}x |")
+    def key(r):
+        return {(int(a), int(b)): i for i, (a, b) in enumerate(zip(r["seed"], r["collision"]))}
+
+    def of(c):
+        return rows[(rows["settle_energy"] == c[0]) & (rows["settle_window"] == c[1]) & (rows["near_gap"] == c[2])]
+
+    ref = of(crit[0])
+    ref_at = key(ref)
+    print(f"\nExtra simulated time against the reference criterion {crit[0][0]:g} / {crit[0][1]:g} s / {crit[0][2]:g}:\n")
+    print("| settle_energy | settle_window [s] | near_gap | extra time, total [s] | on collisions where it catches touching "
+          "pairs the reference misses [s] | on the others [s] | collisions catching |")
+    print("|---|---|---|---|---|---|---|")
+    for c in crit[1:]:
+        r = of(c)
+        useful = other = 0.0
+        catching = 0
+        for k, i in key(r).items():
+            if k not in ref_at:
+                continue
+            j = ref_at[k]
+            extra = r["t_stop"][i] - ref["t_stop"][j]
+            if ref["touch_made"][j] > r["touch_made"][i]:
+                useful += extra
+                catching += 1
+            else:
+                other += extra
+        print(f"| {c[0]:g} | {c[1]:g} | {c[2]:g} | {useful + other:.2e} | {useful:.2e} ({useful / max(useful + other, 1e-300):.2f}) "
+              f"| {other:.2e} | {catching} |")
     one = rows[(rows["settle_energy"] == crit[0][0]) & (rows["settle_window"] == crit[0][1]) &
                (rows["near_gap"] == crit[0][2])]
     ts = one["t_struct"]
