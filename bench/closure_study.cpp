@@ -18,7 +18,7 @@
 // collision on stdout, then a summary of the collisions whose t_last is
 // late (> 1e-5 s at c) in either run.
 //
-//   build/release/bench/closure_study --seeds S [--first-seed F] [--factors 1,0.5] [--set key=value ...]
+//   build/release/bench/closure_study [CONFIG] --seeds S [--first-seed F] [--factors 1,0.5] [--set key=value ...]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -92,19 +92,16 @@ double median(std::vector<double> v) {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  int seeds = 1, first_seed = 1;
+  bench::CommonArgs a;
   std::vector<double> factors = {1.0, 0.5};
-  std::vector<std::string> sets;
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
-    if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
-    if (s == "--seeds") seeds = std::atoi(argv[++i]);
-    else if (s == "--first-seed") first_seed = std::atoi(argv[++i]);
-    else if (s == "--factors") factors = parse_factors(argv[++i]);
-    else if (s == "--set") sets.push_back(argv[++i]);
-    else throw ConfigError("argument", s, "--seeds S, --first-seed F, --factors F1,F2,..., --set key=value");
+    if (bench::parse_common(a, argc, argv, i)) continue;
+    if (s == "--factors" && i + 1 < argc) factors = parse_factors(argv[++i]);
+    else throw ConfigError("argument", s, "[CONFIG] --seeds S, --first-seed F, --factors F1,F2,..., --set key=value");
   }
-  if (seeds < 1) throw ConfigError("--seeds", std::to_string(seeds), "must be >= 1");
+  if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
+  if (a.settle_until != 0 || !a.out.empty()) throw ConfigError("argument", "--settle-until / --out", "not used by this study");
   std::printf("| seed | collision | N after | speed [cm/s] |");
   for (double f : factors) std::printf(" t_last %gc [s] | touching %gc |", f, f);
   for (std::size_t k = 1; k < factors.size(); ++k) std::printf(" disp %gc vs %gc [r0] |", factors[k], factors[0]);
@@ -117,8 +114,8 @@ int main(int argc, char** argv) try {
   std::vector<std::size_t> touching_diff(factors.size(), 0);
   std::size_t collisions = 0, late_any = 0;
   double c_used = 0.0;
-  for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
-    const auto su = bench::setup_study("", sets, seed, {}, "closure study");
+  for (int seed = a.first_seed; seed < a.first_seed + a.seeds; ++seed) {
+    const auto su = bench::setup_study(a.config_file, a.sets, seed, {}, "closure study");
     const io::GrowthConfig& g = su->g;
     const GrowthPlan& plan = su->plan;
     c_used = g.engine.c;

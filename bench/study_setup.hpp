@@ -1,6 +1,6 @@
 #pragma once
 // The configuration set-up the growth studies share (settle_study,
-// settle_criteria, timestep_study): a config file (optional) plus --set
+// settle_criteria, timestep_study, closure_study): a config file (optional) plus --set
 // overrides plus the seed, read as `dustagg grow` reads it, unknown keys
 // rejected, growth by collisions required, and the fragment library loaded
 // when the plan needs one.
@@ -51,7 +51,8 @@ inline std::unique_ptr<StudySetup> setup_study(const std::string& config_file, c
   return s;
 }
 
-// The options settle_study and settle_criteria share; parse_common takes
+// The options the growth studies share (--out and --settle-until: settle_study and
+// settle_criteria only); parse_common takes
 // argument i (and its value) if it is one of them.
 struct CommonArgs {
   std::string out, config_file;

@@ -12,7 +12,7 @@
 // from the configured-c result. One Markdown row per collision on stdout,
 // then a summary.
 //
-//   build/release/bench/timestep_study --seeds 10 [--first-seed 1] [--set key=value ...]
+//   build/release/bench/timestep_study [CONFIG] --seeds 10 [--first-seed 1] [--set key=value ...]
 #include <cstdio>
 #include <cstdlib>
 #include <optional>
@@ -57,22 +57,18 @@ struct Tally {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  int seeds = 1, first_seed = 1;
-  std::vector<std::string> sets;
+  bench::CommonArgs a;
   for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
-    if (s == "--seeds") seeds = std::atoi(argv[++i]);
-    else if (s == "--first-seed") first_seed = std::atoi(argv[++i]);
-    else if (s == "--set") sets.push_back(argv[++i]);
-    else throw ConfigError("argument", s, "--seeds S, --first-seed F, --set key=value");
+    if (!bench::parse_common(a, argc, argv, i))
+      throw ConfigError("argument", argv[i], "[CONFIG] --seeds S, --first-seed F, --set key=value");
   }
+  if (a.settle_until != 0 || !a.out.empty()) throw ConfigError("argument", "--settle-until / --out", "not used by this study");
   std::printf("| seed | collision | N after | speed [cm/s] | disp c/2 vs c [r0] | contacts differing c/2 vs c | "
               "disp 3c vs c [r0] | contacts differing 3c vs c |\n|---|---|---|---|---|---|---|---|\n");
   Tally half, triple;
   double c_used = 0.0;
-  for (int seed = first_seed; seed < first_seed + seeds; ++seed) {
-    const auto su = bench::setup_study("", sets, seed, {}, "time-step study");
+  for (int seed = a.first_seed; seed < a.first_seed + a.seeds; ++seed) {
+    const auto su = bench::setup_study(a.config_file, a.sets, seed, {}, "time-step study");
     const io::GrowthConfig& g = su->g;
     const GrowthPlan& plan = su->plan;
     c_used = g.engine.c;
