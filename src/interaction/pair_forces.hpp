@@ -40,15 +40,15 @@ struct PairForceResult {
   std::uint64_t signature = 0;  // order-independent hash of the set of overlapping pairs
 };
 
-// Hash of one contact (i < j); summed (mod 2^64) over contacts it identifies
-// the contact set, so that a contact made and another broken in the same
-// step still change it.
 // Four doubles in one vector register (x, y, z, 0): the force loop keeps its
 // per-sphere sums in these, so that each scatter to a partner is one vector
 // load, add and store instead of three scalar ones. Lane for lane the same
 // additions in the same order as on Vec3, so the sums are the same bit for bit.
 using Acc4 = double __attribute__((vector_size(32)));
 
+// Hash of one contact (i < j); summed (mod 2^64) over contacts it identifies
+// the contact set, so that a contact made and another broken in the same
+// step still change it.
 inline std::uint64_t contact_hash(std::uint32_t i, std::uint32_t j) {
   std::uint64_t z = (static_cast<std::uint64_t>(i) << 32 | j) + 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
