@@ -114,43 +114,35 @@ int main(int argc, char** argv) try {
   std::vector<std::size_t> touching_diff(factors.size(), 0);
   std::size_t collisions = 0, late_any = 0;
   double c_used = 0.0;
-  for (int seed = a.first_seed; seed < a.first_seed + a.seeds; ++seed) {
-    const auto su = bench::setup_study(a.config_file, a.sets, seed, {}, "closure study");
-    const io::GrowthConfig& g = su->g;
-    const GrowthPlan& plan = su->plan;
+  bench::for_each_collision(a, "closure study", [&](const bench::StudySetup& su, int seed, const GrowthState& st,
+                                                    std::uint32_t p, const Projectile& proj) {
+    const io::GrowthConfig& g = su.g;
     c_used = g.engine.c;
-    GrowthCallbacks cb;
-    cb.on_stage = [&](const GrowthState& st) {
-      if (st.projectiles_used >= plan.C) return;
-      const std::uint32_t p = st.projectiles_used;
-      const Projectile proj = draw_projectile(plan, p);
-      std::vector<Closure> runs;
-      for (double f : factors) {
-        EngineConfig e = g.engine;
-        e.c *= f;
-        runs.push_back(run_fixed(st.aggregate, proj, e, g.collision, plan, p));
-      }
-      ++collisions;
-      bool any = false;
-      for (std::size_t k = 0; k < runs.size(); ++k) {
-        late_count[k] += runs[k].t_last > late;
-        any |= runs[k].t_last > late;
-        touching_diff[k] += runs[k].touching != runs[0].touching;
-      }
-      if (any) {
-        ++late_any;
-        for (std::size_t k = 1; k < runs.size(); ++k)
-          ratio[k].push_back(runs[k].t_last / std::max(runs[0].t_last, 1e-12));
-      }
-      std::printf("| %d | %u | %zu | %.3g |", seed, p, runs[0].end.size(), runs[0].speed);
-      for (const Closure& c : runs) std::printf(" %.3e | %u |", c.t_last, c.touching);
+    std::vector<Closure> runs;
+    for (double f : factors) {
+      EngineConfig e = g.engine;
+      e.c *= f;
+      runs.push_back(run_fixed(st.aggregate, proj, e, g.collision, su.plan, p));
+    }
+    ++collisions;
+    bool any = false;
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      late_count[k] += runs[k].t_last > late;
+      any |= runs[k].t_last > late;
+      touching_diff[k] += runs[k].touching != runs[0].touching;
+    }
+    if (any) {
+      ++late_any;
       for (std::size_t k = 1; k < runs.size(); ++k)
-        std::printf(" %.2e |", non_rigid_displacement(runs[0].end.pos, runs[k].end.pos) / g.plan.radii.r0);
-      std::printf("\n");
-      std::fflush(stdout);
-    };
-    grow(plan, g.engine, g.collision, cb);
-  }
+        ratio[k].push_back(runs[k].t_last / std::max(runs[0].t_last, 1e-12));
+    }
+    std::printf("| %d | %u | %zu | %.3g |", seed, p, runs[0].end.size(), runs[0].speed);
+    for (const Closure& c : runs) std::printf(" %.3e | %u |", c.t_last, c.touching);
+    for (std::size_t k = 1; k < runs.size(); ++k)
+      std::printf(" %.2e |", non_rigid_displacement(runs[0].end.pos, runs[k].end.pos) / g.plan.radii.r0);
+    std::printf("\n");
+    std::fflush(stdout);
+  });
   std::printf("\nSummary (c = %g, %zu collisions; late: t_last > %g s in any run: %zu)\n\n", c_used, collisions, late,
               late_any);
   std::printf("| run | late collisions | touching pairs at the end differ from %gc | median t_last / t_last(%gc) over the late ones |\n|---|---|---|---|\n",

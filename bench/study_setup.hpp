@@ -6,6 +6,7 @@
 // when the plan needs one.
 #include <cstdint>
 #include <cstdlib>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -96,6 +97,25 @@ inline std::optional<GrowthState> settle_start(const StudySetup& su, std::uint32
   CollisionSettings settle = su.g.collision;
   settle.fixed_duration = false;
   return grow(first, su.g.engine, settle);
+}
+
+// Grows seeds first_seed .. first_seed + seeds - 1 as configured and hands
+// each collision's starting point (the aggregate before it, the projectile
+// index p and the projectile drawn for it) to `each`, which runs whatever the
+// study compares; the growth itself goes on with the configured criterion.
+using CollisionHook = std::function<void(const StudySetup&, int seed, const GrowthState&, std::uint32_t p,
+                                         const Projectile&)>;
+inline void for_each_collision(const CommonArgs& a, const std::string& study, const CollisionHook& each) {
+  for (int seed = a.first_seed; seed < a.first_seed + a.seeds; ++seed) {
+    const auto su = setup_study(a.config_file, a.sets, seed, {}, study);
+    GrowthCallbacks cb;
+    cb.on_stage = [&](const GrowthState& st) {
+      if (st.projectiles_used >= su->plan.C) return;
+      const std::uint32_t p = st.projectiles_used;
+      each(*su, seed, st, p, draw_projectile(su->plan, p));
+    };
+    grow(su->plan, su->g.engine, su->g.collision, cb);
+  }
 }
 
 // The study's fixed-duration aggregate with the metadata of `dustagg grow`.

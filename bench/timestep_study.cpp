@@ -67,35 +67,27 @@ int main(int argc, char** argv) try {
               "disp 3c vs c [r0] | contacts differing 3c vs c |\n|---|---|---|---|---|---|---|---|\n");
   Tally half, triple;
   double c_used = 0.0;
-  for (int seed = a.first_seed; seed < a.first_seed + a.seeds; ++seed) {
-    const auto su = bench::setup_study(a.config_file, a.sets, seed, {}, "time-step study");
-    const io::GrowthConfig& g = su->g;
-    const GrowthPlan& plan = su->plan;
+  bench::for_each_collision(a, "time-step study", [&](const bench::StudySetup& su, int seed, const GrowthState& st,
+                                                      std::uint32_t p, const Projectile& proj) {
+    const io::GrowthConfig& g = su.g;
     c_used = g.engine.c;
     EngineConfig e_half = g.engine, e_triple = g.engine;
     e_half.c *= 0.5;
     e_triple.c *= 3.0;
     if (e_triple.c > 0.2) throw ConfigError("engine.c", std::to_string(g.engine.c), "3c must stay <= 0.2");
     const double factor = g.collision.connect_factor;
-    GrowthCallbacks cb;
-    cb.on_stage = [&](const GrowthState& st) {
-      if (st.projectiles_used >= plan.C) return;
-      const std::uint32_t p = st.projectiles_used;
-      const Projectile proj = draw_projectile(plan, p);
-      SphereStore a = st.aggregate, b = st.aggregate, c = st.aggregate;
-      const CollisionRecord ra = collide(a, proj, g.engine, g.collision, plan.seed, p, {}, plan.weld);
-      collide(b, proj, e_half, g.collision, plan.seed, p, {}, plan.weld);
-      collide(c, proj, e_triple, g.collision, plan.seed, p, {}, plan.weld);
-      const double dh = non_rigid_displacement(a.pos, b.pos) / g.plan.radii.r0;
-      const double dt = non_rigid_displacement(a.pos, c.pos) / g.plan.radii.r0;
-      const std::size_t ch = contacts_differing(a, b, factor), ct = contacts_differing(a, c, factor);
-      half.add(dh, ch);
-      triple.add(dt, ct);
-      std::printf("| %d | %u | %zu | %.3g | %.2e | %zu | %.2e | %zu |\n", seed, p, a.size(), ra.speed, dh, ch, dt, ct);
-      std::fflush(stdout);
-    };
-    grow(plan, g.engine, g.collision, cb);
-  }
+    SphereStore a = st.aggregate, b = st.aggregate, c = st.aggregate;
+    const CollisionRecord ra = collide(a, proj, g.engine, g.collision, su.plan.seed, p, {}, su.plan.weld);
+    collide(b, proj, e_half, g.collision, su.plan.seed, p, {}, su.plan.weld);
+    collide(c, proj, e_triple, g.collision, su.plan.seed, p, {}, su.plan.weld);
+    const double dh = non_rigid_displacement(a.pos, b.pos) / g.plan.radii.r0;
+    const double dt = non_rigid_displacement(a.pos, c.pos) / g.plan.radii.r0;
+    const std::size_t ch = contacts_differing(a, b, factor), ct = contacts_differing(a, c, factor);
+    half.add(dh, ch);
+    triple.add(dt, ct);
+    std::printf("| %d | %u | %zu | %.3g | %.2e | %zu | %.2e | %zu |\n", seed, p, a.size(), ra.speed, dh, ch, dt, ct);
+    std::fflush(stdout);
+  });
   std::printf("\nSummary (c = %g): collisions whose end state differs from the c result\n\n", c_used);
   std::printf("| comparison | collisions | displacement > 0.01 r0 | > 0.1 r0 | contact set differs |\n|---|---|---|---|---|\n");
   half.print("c/2 vs c");
