@@ -44,6 +44,10 @@ def main():
     if not files:
         sys.exit(f"criteria_summary: no files {args.pattern} in {args.dirs}")
     data = [np.genfromtxt(f, delimiter=",", names=True, ndmin=1) for f in files]
+    # the file a row comes from: runs pooled from several growths (e.g. M = 1
+    # and M = 5) share seed numbers, so a collision is (file, seed, collision)
+    data = [np.lib.recfunctions.append_fields(d, "file", np.full(len(d), i), usemask=False)
+            for i, d in enumerate(data)]
     rows = np.concatenate(data)
     if args.seeds is not None:
         rows = rows[np.isin(rows["seed"].astype(int), sorted(args.seeds))]
@@ -52,8 +56,8 @@ def main():
     crit = sorted({(float(e), float(w), float(g)) for e, w, g in
                    zip(rows["settle_energy"], rows["settle_window"], rows["near_gap"])},
                   key=lambda c: (c[2], -c[0], c[1]))
-    n_seeds = len(set(rows["seed"].astype(int)))
-    print(f"{len(files)} files, {n_seeds} seeds, N after {int(rows['n_after'].min())}-{int(rows['n_after'].max())}\n")
+    n_runs = len(set(zip(rows["file"].astype(int), rows["seed"].astype(int))))
+    print(f"{len(files)} files, {n_runs} growth runs, N after {int(rows['n_after'].min())}-{int(rows['n_after'].max())}\n")
     print("| settle_energy | settle_window [s] | near_gap | collisions | stopped early | displacement median [r0] | 90th pct | max "
           "| > 0.01 r0 | > 0.1 r0 | contacts changed | made / broken | touching pairs made / broken "
           "| not connected at stop | stopped before t_struct "
@@ -71,7 +75,7 @@ def main():
               f"{int((r['connected'] == 0).sum())} | {int(before.sum())} ({np.mean(before):.3f}) | "
               f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.0f}x |")
     def key(r):
-        return {(int(a), int(b)): i for i, (a, b) in enumerate(zip(r["seed"], r["collision"]))}
+        return {(int(f), int(a), int(b)): i for i, (f, a, b) in enumerate(zip(r["file"], r["seed"], r["collision"]))}
 
     def of(c):
         return rows[(rows["settle_energy"] == c[0]) & (rows["settle_window"] == c[1]) & (rows["near_gap"] == c[2])]
