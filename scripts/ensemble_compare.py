@@ -28,6 +28,7 @@ import argparse
 import json
 import math
 import os
+import shlex
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
@@ -113,7 +114,7 @@ def main():
     lines = [f"# Ensemble comparison, N = {args.N}, M = {args.M}, {args.seeds} seeds (from {args.first_seed})", "",
              f"A: `{args.a_files or ' '.join(args.a) or '(defaults)'}`  ",
              f"B: `{args.b_files or ' '.join(args.b) or '(defaults)'}`", "",
-             f"Command: `{' '.join(sys.argv)}`", "",
+             f"Command: `{shlex.join(sys.argv)}`", "",
              "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | KS D | KS p |", "|---|---|---|---|---|---|"]
     a, b = np.array(data["A"]), np.array(data["B"])
     for k, name in enumerate(METRICS):

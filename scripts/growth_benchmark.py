@@ -18,6 +18,7 @@ Example (the recorded benchmark, results/growth_benchmark.md):
 import argparse
 import json
 import os
+import shlex
 import subprocess
 import sys
 
@@ -63,7 +64,7 @@ def main():
         n = j["N"]
         rows.append(f"| {n} | {wall:.0f} | {wall / 60:.1f} | {len(cs)} | {total:.3g} | {total / len(cs):.3g} | "
                     f"{median:.3g} | {unsettled} | {psteps / wall:.3g} |")
-    print(f"Command: `{' '.join(sys.argv)}`\n")
+    print(f"Command: `{shlex.join(sys.argv)}`\n")
     print("\n".join(rows))
 
 
