@@ -73,7 +73,7 @@ def main():
               f"{int(changed.sum())} ({np.mean(changed):.3f}) | {int(r['made'].sum())} / {int(r['broken'].sum())} | "
               f"{int(r['touch_made'].sum())} / {int(r['touch_broken'].sum())} | "
               f"{int((r['connected'] == 0).sum())} | {int(before.sum())} ({np.mean(before):.3f}) | "
-              f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.0f}x |")
+              f"{r['t_stop'].mean():.2e} | {r['steps_fixed'].sum() / r['steps_stop'].sum():.2g}x |")
     def key(r):
         return {(int(f), int(a), int(b)): i for i, (f, a, b) in enumerate(zip(r["file"], r["seed"], r["collision"]))}
 
