@@ -16,9 +16,19 @@
 // records t_last, the time of the last change of the set of touching pairs
 // (d < ri + rj), and the touching pairs at the end. One Markdown row per
 // collision on stdout, then a summary of the collisions whose t_last is
-// late (> 1e-5 s at c) in either run.
+// late (> 1e-5 s at c) in either run. Each row also gives, per run, the
+// touching pairs at 1e-5, 1.25e-4 and 2.5e-4 s: a creep whose rate scales
+// with dt makes the c/2 run at time t look like the c run at t/2, real
+// dynamics make them alike at the same t (scripts/closure_summary.py tests
+// both).
 //
-//   build/release/bench/closure_study [CONFIG] --seeds S [--first-seed F] [--factors 1,0.5] [--set key=value ...]
+// --settle-until N0: compare only the collisions onto aggregates of at least
+// N0 spheres (growth up to there, and between the compared collisions, goes
+// on with the configured criterion; `--set collision.near_gap=0` makes the
+// way to N0 cheap).
+//
+//   build/release/bench/closure_study [CONFIG] --seeds S [--first-seed F] [--factors 1,0.5]
+//       [--settle-until N0] [--set key=value ...]
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -36,9 +46,14 @@ using namespace dustagg;
 
 namespace {
 
+// The times at which the touching pairs are also counted [s].
+constexpr double kProbeTimes[] = {1e-5, 1.25e-4, 2.5e-4};
+constexpr std::size_t kProbes = sizeof(kProbeTimes) / sizeof(kProbeTimes[0]);
+
 struct Closure {
   double t_last = 0.0;           // last change of the touching set [s]
   std::uint32_t touching = 0;    // touching pairs at the end
+  std::uint32_t touching_at[kProbes] = {};  // at the first check at or after kProbeTimes[k]
   double speed = 0.0;            // [cm/s]
   SphereStore end;
 };
@@ -55,7 +70,10 @@ Closure run_fixed(const SphereStore& start, const Projectile& proj, const Engine
       attempt = k.attempt;
       last_sig = k.start_signature;
       c.t_last = 0.0;
+      for (std::uint32_t& n : c.touching_at) n = ~0u;
     }
+    for (std::size_t q = 0; q < kProbes; ++q)
+      if (c.touching_at[q] == ~0u && k.time >= kProbeTimes[q]) c.touching_at[q] = k.contacts;
     if (k.signature != last_sig) {
       last_sig = k.signature;
       c.t_last = k.time;
@@ -64,6 +82,8 @@ Closure run_fixed(const SphereStore& start, const Projectile& proj, const Engine
   const CollisionRecord r = collide(c.end, proj, e, cs, plan.seed, p, watch, plan.weld);
   c.touching = r.contacts;
   c.speed = r.speed;
+  for (std::uint32_t& n : c.touching_at)
+    if (n == ~0u) n = c.touching;  // a run shorter than the probe time
   return c;
 }
 
@@ -98,15 +118,16 @@ int main(int argc, char** argv) try {
     const std::string s = argv[i];
     if (bench::parse_common(a, argc, argv, i)) continue;
     if (s == "--factors" && i + 1 < argc) factors = parse_factors(argv[++i]);
-    else throw ConfigError("argument", s, "[CONFIG] --seeds S, --first-seed F, --factors F1,F2,..., --set key=value");
+    else throw ConfigError("argument", s, "[CONFIG] --seeds S, --first-seed F, --factors F1,F2,..., --settle-until N0, --set key=value");
   }
   if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
-  if (a.settle_until != 0 || !a.out.empty()) throw ConfigError("argument", "--settle-until / --out", "not used by this study");
+  if (!a.out.empty()) throw ConfigError("argument", "--out", "not used by this study (the table goes to stdout)");
   std::printf("| seed | collision | N after | speed [cm/s] |");
   for (double f : factors) std::printf(" t_last %gc [s] | touching %gc |", f, f);
   for (std::size_t k = 1; k < factors.size(); ++k) std::printf(" disp %gc vs %gc [r0] |", factors[k], factors[0]);
+  for (double f : factors) std::printf(" touching %gc at 1e-5/1.25e-4/2.5e-4 s |", f);
   std::printf("\n|---|---|---|---|");
-  for (std::size_t k = 0; k < 3 * factors.size() - 1; ++k) std::printf("---|");
+  for (std::size_t k = 0; k < 4 * factors.size() - 1; ++k) std::printf("---|");
   std::printf("\n");
   const double late = 1e-5;
   std::vector<std::size_t> late_count(factors.size(), 0);
@@ -116,6 +137,7 @@ int main(int argc, char** argv) try {
   double c_used = 0.0;
   bench::for_each_collision(a, "closure study", [&](const bench::StudySetup& su, int seed, const GrowthState& st,
                                                     std::uint32_t p, const Projectile& proj) {
+    if (st.aggregate.size() < a.settle_until) return;
     const io::GrowthConfig& g = su.g;
     c_used = g.engine.c;
     std::vector<Closure> runs;
@@ -140,6 +162,7 @@ int main(int argc, char** argv) try {
     for (const Closure& c : runs) std::printf(" %.3e | %u |", c.t_last, c.touching);
     for (std::size_t k = 1; k < runs.size(); ++k)
       std::printf(" %.2e |", non_rigid_displacement(runs[0].end.pos, runs[k].end.pos) / g.plan.radii.r0);
+    for (const Closure& c : runs) std::printf(" %u/%u/%u |", c.touching_at[0], c.touching_at[1], c.touching_at[2]);
     std::printf("\n");
     std::fflush(stdout);
   });
