@@ -21,7 +21,10 @@ predict), "t scaled" compares L_F(t) with L_ref(F t) (what a creep whose
 rate is proportional to dt predicts), at the largest t for which F t is one
 of the probe times; mean difference per collision +- its standard error.
 
-    scripts/closure_summary.py [--max-time 5e-4] FILE [FILE ...]
+    scripts/closure_summary.py [--max-time 5e-4] [--pool] FILE [FILE ...]
+
+--pool adds the same table over the collisions of all files (those with the
+same reference run), each run over the files that have it.
 """
 import math
 import re
@@ -51,7 +54,7 @@ def read(path):
             elif header and cells[0] == "run":
                 break  # the study's own summary follows
     if header is None:
-        sys.exit(f"closure_summary: {path} has no closure_study table")
+        print(f"closure_summary: {path} has no closure_study table yet, skipped\n", file=sys.stderr)
     return header, rows
 
 
@@ -67,58 +70,72 @@ def mean_se(d):
     return m, math.sqrt(var / n)
 
 
-def late_closures(header, rows, runs, n_cols, max_time):
-    p_cols = [header.index(f"touching {r} at 1e-5/1.25e-4/2.5e-4 s") if
-              f"touching {r} at 1e-5/1.25e-4/2.5e-4 s" in header else None for r in runs]
-    if any(c is None for c in p_cols) or not rows:
+def probe_rows(header, rows, runs, n_cols):
+    """Per row: {run: [touching at 1e-5, 1.25e-4, 2.5e-4 s, at the end]}; None without the probe columns."""
+    names = [f"touching {r} at 1e-5/1.25e-4/2.5e-4 s" for r in runs]
+    if any(n not in header for n in names):
+        return None
+    p_cols = [header.index(n) for n in names]
+    return [{r: [int(x) for x in row[p].split("/")] + [int(row[n])] for r, p, n in zip(runs, p_cols, n_cols)}
+            for row in rows]
+
+
+def late_closures(prow, runs, max_time, what):
+    if not prow:
         return
     times = PROBES + (max_time,)
-    factor = [float(r[:-1]) for r in runs]  # "0.5c" -> 0.5, relative to the reference
-    ref = factor[0]
+    ref = runs[0]
+    factor = {r: float(r[:-1]) for r in runs}  # "0.5c" -> 0.5
 
-    def counts(row, k):  # touching at each time in `times`
-        return [int(x) for x in row[p_cols[k]].split("/")] + [int(row[n_cols[k]])]
-
-    def late(row, k):
-        c = counts(row, k)
+    def late(row, r):
+        c = row[r]
         return [x - c[0] for x in c]
 
-    print(f"Late closures L(t) = touching(t) - touching(1e-5 s), summed over {len(rows)} collisions "
+    print(f"Late closures L(t) = touching(t) - touching(1e-5 s), summed over {what} "
           f"(end = {max_time:g} s):\n")
-    print("| run | touching at 1e-5 s | L(1.25e-4 s) | L(2.5e-4 s) | L(end) |")
-    print("|---|---|---|---|---|")
-    for k, r in enumerate(runs):
-        tot = [sum(counts(row, k)[0] for row in rows)] + [sum(late(row, k)[i] for row in rows) for i in (1, 2, 3)]
-        print(f"| {r} | {tot[0]} | {tot[1]:+d} | {tot[2]:+d} | {tot[3]:+d} |")
+    print("| run | collisions | touching at 1e-5 s | L(1.25e-4 s) | L(2.5e-4 s) | L(end) |")
+    print("|---|---|---|---|---|---|")
+    for r in runs:
+        rs = [row for row in prow if r in row]
+        tot = [sum(late(row, r)[i] for row in rs) for i in (1, 2, 3)]
+        print(f"| {r} | {len(rs)} | {sum(row[r][0] for row in rs)} | {tot[0]:+d} | {tot[1]:+d} | {tot[2]:+d} |")
     print()
-    print("| run | same t: L_F(t) - L_ref(t) per collision | t scaled: L_F(t) - L_ref(F t) per collision |")
+    print(f"| run | same t: L_F(t) - L_{ref}(t) per collision | t scaled: L_F(t) - L_{ref}(F t) per collision |")
     print("|---|---|---|")
-    for k in range(1, len(runs)):
-        rel = factor[k] / ref
-        same = [late(row, k)[3] - late(row, 0)[3] for row in rows]
-        m1, s1 = mean_se(same)
+    for r in runs[1:]:
+        rs = [row for row in prow if r in row and ref in row]
+        rel = factor[r] / factor[ref]
+        m1, s1 = mean_se([late(row, r)[3] - late(row, ref)[3] for row in rs])
         scaled = "-"
         for i in range(len(times) - 1, 0, -1):  # largest t with rel * t a probe time
             j = next((j for j, t in enumerate(times) if abs(t - rel * times[i]) < 1e-9 * t), None)
             if j is not None and j > 0:
-                d = [late(row, k)[i] - late(row, 0)[j] for row in rows]
-                m2, s2 = mean_se(d)
+                m2, s2 = mean_se([late(row, r)[i] - late(row, ref)[j] for row in rs])
                 scaled = f"{m2:+.2f} +- {s2:.2f} (t = {times[i]:g} s vs {times[j]:g} s)"
                 break
-        print(f"| {runs[k]} | {m1:+.2f} +- {s1:.2f} (t = end) | {scaled} |")
+        print(f"| {r} | {m1:+.2f} +- {s1:.2f} (t = end, {len(rs)} collisions) | {scaled} |")
     print()
 
 
 def main():
     args = sys.argv[1:]
-    max_time = 5e-4
-    if len(args) >= 2 and args[0] == "--max-time":
-        max_time = float(args[1])
-        args = args[2:]
+    max_time, pool = 5e-4, False
+    while args and args[0].startswith("--"):
+        if args[0] == "--max-time" and len(args) >= 2:
+            max_time = float(args[1])
+            args = args[2:]
+        elif args[0] == "--pool":
+            pool = True
+            args = args[1:]
+        else:
+            sys.exit(__doc__)
     if not args:
         sys.exit(__doc__)
+    pooled, pooled_runs = [], []
     for path in args:
         header, rows = read(path)
+        if header is None:
+            continue
         runs = [h[len("t_last "):-len(" [s]")] for h in header if h.startswith("t_last ")]
         t_cols = [header.index(f"t_last {r} [s]") for r in runs]
         n_cols = [header.index(f"touching {r}") for r in runs]
@@ -134,7 +151,14 @@ def main():
             more, fewer = sum(x > 0 for x in d), sum(x < 0 for x in d)
             print(f"| {runs[k]} | {more + fewer} | {more} | {fewer} | {sum(d):+d} | {sign_test(more, more + fewer):.3f} |")
         print()
-        late_closures(header, rows, runs, n_cols, max_time)
+        prow = probe_rows(header, rows, runs, n_cols)
+        late_closures(prow, runs, max_time, f"{len(rows)} collisions")
+        if prow and (not pooled_runs or runs[0] == pooled_runs[0]):
+            pooled += prow
+            pooled_runs += [r for r in runs if r not in pooled_runs]
+    if pool and pooled:
+        print("## All files pooled\n")
+        late_closures(pooled, pooled_runs, max_time, "the collisions of all files that have the run")
 
 
 if __name__ == "__main__":
