@@ -32,11 +32,11 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "core/error.hpp"
+#include "factors.hpp"
 #include "growth/collision.hpp"
 #include "growth/grow.hpp"
 #include "growth/rigid_motion.hpp"
@@ -87,21 +87,6 @@ Closure run_fixed(const SphereStore& start, const Projectile& proj, const Engine
   return c;
 }
 
-std::vector<double> parse_factors(const std::string& s) {
-  std::vector<double> f;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end != '\0' || !(v > 0.0))
-      throw ConfigError("--factors", s, "a comma-separated list of positive numbers, e.g. 1,0.5");
-    f.push_back(v);
-  }
-  if (f.size() < 2) throw ConfigError("--factors", s, "at least two factors, the first the reference (e.g. 1,0.5)");
-  return f;
-}
-
 double median(std::vector<double> v) {
   if (v.empty()) return 0.0;
   std::sort(v.begin(), v.end());
@@ -117,7 +102,7 @@ int main(int argc, char** argv) try {
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     if (bench::parse_common(a, argc, argv, i)) continue;
-    if (s == "--factors" && i + 1 < argc) factors = parse_factors(argv[++i]);
+    if (s == "--factors" && i + 1 < argc) factors = bench::parse_factors(argv[++i], 2);
     else throw ConfigError("argument", s, "[CONFIG] --seeds S, --first-seed F, --factors F1,F2,..., --settle-until N0, --set key=value");
   }
   if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");

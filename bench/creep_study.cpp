@@ -21,12 +21,12 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "contact_sets.hpp"
 #include "core/error.hpp"
+#include "factors.hpp"
 #include "growth/rigid_motion.hpp"
 #include "integrator/engine.hpp"
 #include "integrator/engine_config.hpp"
@@ -37,21 +37,6 @@
 using namespace dustagg;
 
 namespace {
-
-std::vector<double> parse_factors(const std::string& s) {
-  std::vector<double> f;
-  std::stringstream in(s);
-  std::string item;
-  while (std::getline(in, item, ',')) {
-    char* end = nullptr;
-    const double v = std::strtod(item.c_str(), &end);
-    if (end == item.c_str() || *end != '\0' || !(v > 0.0))
-      throw ConfigError("--factors", s, "a comma-separated list of positive numbers, e.g. 1,0.5,2");
-    f.push_back(v);
-  }
-  if (f.empty()) throw ConfigError("--factors", s, "at least one factor");
-  return f;
-}
 
 double number(const std::string& key, const std::string& v) {
   char* end = nullptr;
@@ -84,7 +69,7 @@ int main(int argc, char** argv) try {
     };
     if (s == "--speed") speed = number("--speed", value());
     else if (s == "--time") duration = number("--time", value());
-    else if (s == "--factors") factors = parse_factors(value());
+    else if (s == "--factors") factors = bench::parse_factors(value(), 1);
     else if (s == "--keep-velocities") keep_velocities = true;
     else if (s == "--set") cfg.set(value());
     else if (!s.empty() && s[0] != '-' && file.empty()) file = s;
