@@ -32,6 +32,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -48,7 +49,8 @@ namespace {
 
 // The times at which the touching pairs are also counted [s].
 constexpr double kProbeTimes[] = {1e-5, 1.25e-4, 2.5e-4};
-constexpr std::size_t kProbes = sizeof(kProbeTimes) / sizeof(kProbeTimes[0]);
+constexpr std::size_t kProbes = std::size(kProbeTimes);
+static_assert(kProbes == 3, "the table's header and rows name three probe times (1e-5/1.25e-4/2.5e-4 s)");
 
 struct Closure {
   double t_last = 0.0;           // last change of the touching set [s]

@@ -27,6 +27,7 @@
 #include "contact_sets.hpp"
 #include "core/error.hpp"
 #include "factors.hpp"
+#include "positive_number.hpp"
 #include "growth/rigid_motion.hpp"
 #include "integrator/engine.hpp"
 #include "integrator/engine_config.hpp"
@@ -37,14 +38,6 @@
 using namespace dustagg;
 
 namespace {
-
-double number(const std::string& key, const std::string& v) {
-  char* end = nullptr;
-  const double x = std::strtod(v.c_str(), &end);
-  if (end == v.c_str() || *end != '\0' || !(x > 0.0) || !std::isfinite(x))
-    throw ConfigError(key, v, "a positive number");
-  return x;
-}
 
 double mean_overlap(const SphereStore& s, const bench::ContactSet& touching) {
   if (touching.empty()) return 0.0;
@@ -67,8 +60,8 @@ int main(int argc, char** argv) try {
       if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
       return argv[++i];
     };
-    if (s == "--speed") speed = number("--speed", value());
-    else if (s == "--time") duration = number("--time", value());
+    if (s == "--speed") speed = bench::parse_positive("--speed", value());
+    else if (s == "--time") duration = bench::parse_positive("--time", value());
     else if (s == "--factors") factors = bench::parse_factors(value(), 1);
     else if (s == "--keep-velocities") keep_velocities = true;
     else if (s == "--set") cfg.set(value());

@@ -53,6 +53,7 @@
 #include "io/growth_records.hpp"
 #include "io/json_util.hpp"
 #include "contact_sets.hpp"
+#include "positive_number.hpp"
 #include "study_setup.hpp"
 
 using namespace dustagg;
@@ -70,13 +71,6 @@ struct Args : bench::CommonArgs {
   std::vector<CriterionSpec> criteria;
 };
 
-double parse_number(const std::string& key, const std::string& text) {
-  char* end = nullptr;
-  const double v = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !(v > 0.0)) throw ConfigError(key, text, "must be a positive number");
-  return v;
-}
-
 Args parse(int argc, char** argv) {
   Args a;
   for (int i = 1; i < argc; ++i) {
@@ -86,7 +80,7 @@ Args parse(int argc, char** argv) {
       if (i + 1 >= argc) throw ConfigError(s, "(nothing)", "needs a value");
       return argv[++i];
     };
-    if (s == "--snapshot-every") a.snapshot_every = parse_number(s, value());
+    if (s == "--snapshot-every") a.snapshot_every = bench::parse_positive(s, value());
     else if (s == "--criterion") {
       const std::string v = value();  // ENERGY,WINDOW[,NEAR_GAP]
       const auto c1 = v.find(',');
@@ -94,9 +88,9 @@ Args parse(int argc, char** argv) {
         throw ConfigError(s, v, "ENERGY,WINDOW[,NEAR_GAP] (settle_energy [-], settle_window [s], near_gap [-])");
       const auto c2 = v.find(',', c1 + 1);
       CriterionSpec c;
-      c.energy = parse_number(s + " energy", v.substr(0, c1));
-      c.window = parse_number(s + " window", v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1));
-      if (c2 != std::string::npos) c.near_gap = parse_number(s + " near_gap", v.substr(c2 + 1));
+      c.energy = bench::parse_positive(s + " energy", v.substr(0, c1));
+      c.window = bench::parse_positive(s + " window", v.substr(c1 + 1, c2 == std::string::npos ? std::string::npos : c2 - c1 - 1));
+      if (c2 != std::string::npos) c.near_gap = bench::parse_positive(s + " near_gap", v.substr(c2 + 1));
       a.criteria.push_back(c);
     } else
       throw ConfigError("argument", s,
