@@ -109,6 +109,9 @@ int main(int argc, char** argv) try {
   }
   if (a.seeds < 1) throw ConfigError("--seeds", std::to_string(a.seeds), "must be >= 1");
   if (!a.out.empty()) throw ConfigError("argument", "--out", "not used by this study (the table goes to stdout)");
+  // compares only collisions onto aggregates of at least N0 spheres: N0 must leave some
+  bench::check_settle_until(bench::setup_study(a.config_file, a.sets, a.first_seed, {}, "closure study")->plan,
+                            a.settle_until);
   std::printf("| seed | collision | N after | speed [cm/s] |");
   for (double f : factors) std::printf(" t_last %gc [s] | touching %gc |", f, f);
   for (std::size_t k = 1; k < factors.size(); ++k) std::printf(" disp %gc vs %gc [r0] |", factors[k], factors[0]);

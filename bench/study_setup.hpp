@@ -85,12 +85,18 @@ inline void check_common(const CommonArgs& a) {
 
 // --settle-until N0: the first N0 monomers grown by the configured settle
 // criterion (not compared); nothing when N0 = 0.
+// Throws unless --settle-until N0 leaves collisions to compare: a multiple of
+// growth.M below growth.N (0: not given).
+inline void check_settle_until(const GrowthPlan& plan, std::uint32_t settle_until) {
+  if (settle_until != 0 && (settle_until % plan.M != 0 || settle_until >= plan.N))
+    throw ConfigError("--settle-until", std::to_string(settle_until),
+                      "must be a multiple of growth.M and smaller than growth.N = " + std::to_string(plan.N));
+}
+
 inline std::optional<GrowthState> settle_start(const StudySetup& su, std::uint32_t settle_until) {
   if (settle_until == 0) return std::nullopt;
   const GrowthPlan& plan = su.plan;
-  if (settle_until % plan.M != 0 || settle_until >= plan.N)
-    throw ConfigError("--settle-until", std::to_string(settle_until),
-                      "must be a multiple of growth.M and smaller than growth.N");
+  check_settle_until(plan, settle_until);
   GrowthPlan first = plan;
   first.C = settle_until / plan.M;
   first.N = first.C * plan.M;
