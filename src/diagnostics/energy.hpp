@@ -18,12 +18,13 @@ struct Diagnostics {
   double kinetic_rotational = 0.0;     // [erg]
   double potential_vdw = 0.0;          // [erg] (truncated at the cutoff when one is used)
   double potential_elastic = 0.0;      // [erg]
+  double potential_spring = 0.0;       // [erg] tangential springs, k_t |xi|^2 / 2 (spring law; set by the engine)
   Vec3 momentum;                       // [g cm/s]
   Vec3 angular_momentum;               // about the origin, orbital + spin [g cm^2/s]
   std::uint32_t contacts = 0;
 
   double kinetic() const { return kinetic_translational + kinetic_rotational; }
-  double potential() const { return potential_vdw + potential_elastic; }
+  double potential() const { return potential_vdw + potential_elastic + potential_spring; }
   double total() const { return kinetic() + potential(); }
 };
 

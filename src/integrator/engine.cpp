@@ -30,6 +30,7 @@ std::variant<AllPairs, VerletList> make_source(const EngineSettings& e) {
 
 Engine::Engine(SphereStore& spheres, EngineSettings settings, rigid::BodyStore* bodies)
     : s_(spheres), bodies_(bodies), cfg_(settings), source_(make_source(settings)) {
+  cfg_.contact.dt = cfg_.dt;  // the spring law integrates each contact's slip over a step
   validate(cfg_);
   if (bodies_) {
     if (s_.body.size() != s_.size()) throw std::invalid_argument("engine: SphereStore::body has the wrong size");
@@ -43,6 +44,7 @@ Engine::Engine(SphereStore& spheres, EngineSettings settings, rigid::BodyStore* 
 
 void Engine::reset_after_edit() {
   s_.pos_prev = s_.pos;
+  pair_forces_.clear_history();
   std::visit([](auto& src) { src.invalidate(); }, source_);
   forces();
   if (has_bodies()) rigid::reduce_forces(*bodies_, s_);  // F, tau at t^n for the first half-kick
@@ -80,7 +82,10 @@ std::uint64_t Engine::list_builds() const {
 }
 
 Diagnostics Engine::diagnostics() const {
-  return std::visit([&](const auto& src) { return measure(s_, cfg_.contact, effective_cutoff(), src); }, source_);
+  Diagnostics d =
+      std::visit([&](const auto& src) { return measure(s_, cfg_.contact, effective_cutoff(), src); }, source_);
+  if (cfg_.contact.sliding_law == SlidingLaw::spring) d.potential_spring = pair_forces_.spring_energy(cfg_.contact);
+  return d;
 }
 
 std::uint64_t Engine::run(std::uint64_t n, std::uint64_t every, const StopCheck& stop) {

@@ -16,12 +16,19 @@
 // non-contact forces, then the contacts' forces and torques: exactly the
 // order of summation of a row-at-a-time loop, so results are bit-identical
 // run to run and whatever the block size.
+//
+// With the spring law of the sliding friction (SlidingLaw::spring) each
+// contact carries a tangential stretch from one call to the next: kept here
+// per pair (i, j), for the pairs in contact at the last call (a pair that
+// loses contact forgets it). One call is one time step; clear_history()
+// forgets every stretch (after the sphere set was edited).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <span>
+#include <unordered_map>
 #include <stdexcept>
 #include <vector>
 
@@ -96,6 +103,19 @@ class PairForces {
   template <class PairSource>
   PairForceResult compute(SphereStore& s, const ContactParams& p, double gap_cutoff, const PairSource& source,
                           bool refresh_far = true);
+  // Spring law: elastic energy of the contacts' stretches, k_t |xi|^2 / 2 summed [erg].
+  double spring_energy(const ContactParams& p) const {
+    double e = 0.0;
+    for (const auto& [key, xi] : stretch_) e += norm2(xi);
+    return 0.5 * p.k_t() * e;
+  }
+  // Spring law: forget every contact's stretch.
+  void clear_history() { stretch_.clear(); }
+  // Spring law: the stretch of pair (i, j), i < j, after the last call (zero if not in contact).
+  Vec3 stretch(std::uint32_t i, std::uint32_t j) const {
+    const auto it = stretch_.find(pair_key(i, j));
+    return it == stretch_.end() ? Vec3{} : it->second;
+  }
 
  private:
   // Partners per block at most (unless one row is longer): the block's
@@ -110,10 +130,17 @@ class PairForces {
              std::size_t off);
   // Lists the contacts of the row staged at off and gathers their inputs into
   // the batch from entry nc on; returns the new batch size.
+  // (Spring: also gathers the spring law's state; a template parameter, so
+  // that the kinetic law's loops carry no test of it.)
+  template <bool Spring>
   std::size_t list_contacts(std::uint32_t i, std::span<const std::uint32_t> partners, const SphereStore& s,
                             std::size_t off, std::size_t nc);
   // Passes 2 and 3 for the block's rows; empties the block.
+  template <bool Spring>
   void flush(const ContactParams& p, std::size_t nc, PairForceResult& res);
+  template <bool Spring, class PairSource>
+  void contact_rows(const SphereStore& s, const ContactParams& p, double gap_cutoff, const PairSource& source,
+                    std::uint32_t rows, PairForceResult& res);
   // A far row (no contacts possible): pass 1 and the non-contact sums.
   void far_row(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p, double gap_cutoff,
                Acc4* force);
@@ -144,6 +171,11 @@ class PairForces {
   std::vector<BlockRow> block_;
   std::vector<Acc4> far_force_;                   // forces of the far pairs at their last refresh
   std::vector<Acc4> force_, torque_;              // the sums, copied to the store at the end
+  static std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) { return static_cast<std::uint64_t>(i) << 32 | j; }
+  bool spring_ = false;                                 // this call uses the spring law
+  std::unordered_map<std::uint64_t, Vec3> stretch_;     // spring law: stretch per contact after the last call
+  std::unordered_map<std::uint64_t, Vec3> stretch_next_;
+  std::vector<double> spring_batch_;                    // spring law: the batch's stretches, in chunks (contact_batch)
 };
 
 // Convenience for one-off evaluations (tests, studies).
@@ -173,6 +205,9 @@ inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
     batch_cap_ = chunks * contact_batch::lanes;
     batch_.assign(chunks * contact_batch::chunk_size, 0.0);
     batch_j_.resize(batch_cap_);
+  }
+  if (spring_ && spring_batch_.size() != batch_cap_ / contact_batch::lanes * contact_batch::spring_chunk_size) {
+    spring_batch_.assign(batch_cap_ / contact_batch::lanes * contact_batch::spring_chunk_size, 0.0);
   }
 }
 
@@ -224,6 +259,7 @@ inline void PairForces::stage(std::uint32_t i, std::span<const std::uint32_t> pa
                          fy_.data() + off, fz_.data() + off, touch_.data() + off);
 }
 
+template <bool Spring>
 inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const std::uint32_t> partners,
                                              const SphereStore& s, std::size_t off, std::size_t nc) {
   const std::size_t m = partners.size();
@@ -261,11 +297,21 @@ inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const st
     q[WJX * lanes] = wj.x;
     q[WJY * lanes] = wj.y;
     q[WJZ * lanes] = wj.z;
+    if constexpr (Spring) {
+      const auto it = stretch_.find(pair_key(i, j));
+      const Vec3 xi = it == stretch_.end() ? Vec3{} : it->second;
+      double* g = spring_batch_.data() + at(nc, XIX);
+      g[XIX * lanes] = xi.x;
+      g[XIY * lanes] = xi.y;
+      g[XIZ * lanes] = xi.z;
+      g[W * lanes] = 1.0 / s.mass[i] + 1.0 / s.mass[j];
+    }
     batch_j_[nc] = j;
   }
   return nc;
 }
 
+template <bool Spring>
 inline void PairForces::flush(const ContactParams& p, std::size_t nc, PairForceResult& res) {
   using namespace contact_batch;
   double* b = batch_.data();
@@ -274,7 +320,12 @@ inline void PairForces::flush(const ContactParams& p, std::size_t nc, PairForceR
     const std::size_t padded = (nc + lanes - 1) / lanes * lanes;
     for (std::size_t c = nc; c < padded; ++c)
       for (std::size_t f = 0; f < n_inputs; ++f) b[at(c, Field(f))] = b[at(nc - 1, Field(f))];
-    evaluate(p, b, padded / lanes);
+    if constexpr (Spring) {
+      double* g = spring_batch_.data();
+      for (std::size_t c = nc; c < padded; ++c)
+        for (std::size_t f = 0; f < n_spring_inputs; ++f) g[at(c, SpringField(f))] = g[at(nc - 1, SpringField(f))];
+    }
+    evaluate(p, b, padded / lanes, Spring ? spring_batch_.data() : nullptr);
   }
   // pass 3: accumulate row by row, in partner order
   Acc4* force = force_.data();
@@ -291,6 +342,10 @@ inline void PairForces::flush(const ContactParams& p, std::size_t nc, PairForceR
       torque[r.i] += Acc4{q[TIX * lanes], q[TIY * lanes], q[TIZ * lanes], 0.0};
       torque[j] += Acc4{q[TJX * lanes], q[TJY * lanes], q[TJZ * lanes], 0.0};
       res.signature += contact_hash(r.i, j);
+      if constexpr (Spring) {
+        const double* g = spring_batch_.data() + at(c, XNX) - XNX * lanes;
+        stretch_next_[pair_key(r.i, j)] = {g[XNX * lanes], g[XNY * lanes], g[XNZ * lanes]};
+      }
     }
     res.contacts += static_cast<std::uint32_t>(r.c1 - r.c0);
     force[r.i] += fi;
@@ -319,6 +374,26 @@ inline void PairForces::sum_noncontact(const std::uint32_t* __restrict js, std::
   }
 }
 
+template <bool Spring, class PairSource>
+void PairForces::contact_rows(const SphereStore& s, const ContactParams& p, double gap_cutoff,
+                              const PairSource& source, std::uint32_t rows, PairForceResult& res) {
+  block_.clear();
+  std::size_t off = 0, nc = 0;
+  for (std::uint32_t i = 0; i < rows; ++i) {
+    const std::span<const std::uint32_t> partners = source.row(i);
+    if (!block_.empty() && (off + partners.size() > block_cap_ || nc >= block_contacts)) {
+      flush<Spring>(p, nc, res);
+      off = nc = 0;
+    }
+    stage(i, partners, p, gap_cutoff, off);
+    const std::size_t c0 = nc;
+    nc = list_contacts<Spring>(i, partners, s, off, nc);
+    block_.push_back({i, partners.data(), partners.size(), off, c0, nc});
+    off += partners.size();
+  }
+  flush<Spring>(p, nc, res);
+}
+
 template <class PairSource>
 PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, double gap_cutoff,
                                     const PairSource& source, bool refresh_far) {
@@ -326,7 +401,9 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
   PairForceResult res;
   // a source not updated for this sphere set would silently drop pairs
   if (n >= 2 && source.rows() != n) throw std::logic_error("PairForces: pair source not built for this sphere set");
+  spring_ = p.sliding_law == SlidingLaw::spring;
   pack(s, source.longest_row());
+  if (spring_) stretch_next_.clear();
   const std::uint32_t rows = n < 2 ? 0 : source.rows();
   if (source.has_far()) {
     if (refresh_far || far_force_.size() != n) {
@@ -338,21 +415,9 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
     force_.assign(n, Acc4{});
   }
   torque_.assign(n, Acc4{});
-  block_.clear();
-  std::size_t off = 0, nc = 0;
-  for (std::uint32_t i = 0; i < rows; ++i) {
-    const std::span<const std::uint32_t> partners = source.row(i);
-    if (!block_.empty() && (off + partners.size() > block_cap_ || nc >= block_contacts)) {
-      flush(p, nc, res);
-      off = nc = 0;
-    }
-    stage(i, partners, p, gap_cutoff, off);
-    const std::size_t c0 = nc;
-    nc = list_contacts(i, partners, s, off, nc);
-    block_.push_back({i, partners.data(), partners.size(), off, c0, nc});
-    off += partners.size();
-  }
-  flush(p, nc, res);
+  if (spring_) contact_rows<true>(s, p, gap_cutoff, source, rows, res);
+  else contact_rows<false>(s, p, gap_cutoff, source, rows, res);
+  if (spring_) stretch_.swap(stretch_next_);
   s.force.resize(n);
   s.torque.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

@@ -16,6 +16,10 @@ EngineConfig read_engine_config(Config& cfg) {
   c.cohesion = cfg.boolean("contact.cohesion", c.cohesion);
   c.sliding = cfg.boolean("contact.sliding", c.sliding);
   c.rolling = cfg.boolean("contact.rolling", c.rolling);
+  const std::string law = cfg.string("contact.sliding_law", "kinetic");
+  if (law == "spring") c.sliding_law = SlidingLaw::spring;
+  else if (law != "kinetic")
+    throw ConfigError("contact.sliding_law", "\"" + law + "\"", "allowed: \"kinetic\" (the paper's), \"spring\"");
   e.fixed_k_in = cfg.optional_number("contact.k_in");
   e.stiffness.kappa = cfg.number("stiffness.kappa", e.stiffness.kappa);
   e.stiffness.dmax = cfg.number("stiffness.dmax", e.stiffness.dmax);

@@ -12,6 +12,11 @@ void require_positive(const char* key, double v) { dustagg::require_positive(std
 void require_non_negative(const char* key, double v) { dustagg::require_non_negative(std::string("contact.") + key, v); }
 }  // namespace
 
+double ContactParams::tangential_damping_ratio() const {
+  const double l = std::log(std::sqrt(k_out_over_k_in));  // ln eps <= 0
+  return -l / std::sqrt(M_PI * M_PI + l * l);
+}
+
 void validate(const ContactParams& p) {
   require_non_negative("hamaker", p.hamaker);
   require_positive("h_min", p.h_min);

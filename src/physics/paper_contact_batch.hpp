@@ -13,7 +13,7 @@
 // Inputs per pair (i < j, n from i to j): the centre separation
 // dx = x_j - x_i, the previous squared distance, the radii, dv = v_j - v_i and
 // both angular velocities. Outputs: the force on i (the force on j is its
-// negative) and both torques. Lanes are independent: unused lanes of the last
+// negative), both torques. (The spring law's state: below.) Lanes are independent: unused lanes of the last
 // chunk must hold a valid overlapping pair (e.g. a copy of another).
 #include <cstddef>
 
@@ -44,7 +44,22 @@ inline constexpr std::size_t at(std::size_t c, Field f) {
   return c / lanes * chunk_size + f * lanes + c % lanes;
 }
 
-// Evaluates the n_chunks chunks at `batch` (all pairs overlapping).
-void evaluate(const ContactParams& p, double* batch, std::size_t n_chunks);
+// The spring law's per-pair state, in a second array of chunks laid out the
+// same way (so that the kinetic law's batch is what it was without it).
+enum SpringField : std::size_t {
+  XIX, XIY, XIZ,  // input: the stretch at the previous step [cm]
+  W,              // input: 1/m_i + 1/m_j [1/g]
+  n_spring_inputs,
+  XNX = n_spring_inputs, XNY, XNZ,  // output: the new stretch [cm]
+  n_spring_fields
+};
+inline constexpr std::size_t spring_chunk_size = n_spring_fields * lanes;
+inline constexpr std::size_t at(std::size_t c, SpringField f) {
+  return c / lanes * spring_chunk_size + f * lanes + c % lanes;
+}
+
+// Evaluates the n_chunks chunks at `batch` (all pairs overlapping); with the
+// spring law also reads and writes the n_chunks chunks at `spring`.
+void evaluate(const ContactParams& p, double* batch, std::size_t n_chunks, double* spring = nullptr);
 
 }  // namespace dustagg::contact_batch

@@ -62,6 +62,7 @@ TEST(Config, BadValuesNameTheKey) {
   EXPECT_EQ(error_key("[contact]\nk_in = 0\n"), "contact.k_in");
   EXPECT_EQ(error_key("[material]\ndensity = 0\n"), "material.density");
   EXPECT_EQ(error_key("[engine]\npair_search = \"octree\"\n"), "engine.pair_search");
+  EXPECT_EQ(error_key("[contact]\nsliding_law = \"static\"\n"), "contact.sliding_law");
   EXPECT_EQ(error_key("[engine]\nc = 0.5\n"), "engine.c");
   EXPECT_EQ(error_key("[contact]\ncohesion = 1\n"), "contact.cohesion");
   EXPECT_EQ(error_key("[contact\nmu_s = 1\n"), "config");  // syntax error

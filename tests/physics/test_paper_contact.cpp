@@ -145,3 +145,87 @@ TEST(PaperContact, RollingFrictionMagnitudeAndDirection) {
   const auto twist = paper_contact(p, in);
   EXPECT_EQ(norm(twist.torque_i), 0.0);
 }
+
+// Spring law (SlidingLaw::spring), closed forms. Contact along x, so the
+// tangent plane is y-z.
+namespace {
+ContactParams spring_params() {
+  ContactParams p = params();
+  p.cohesion = false;
+  p.rolling = false;
+  p.sliding_law = SlidingLaw::spring;
+  p.dt = 1e-11;
+  return p;
+}
+constexpr double m0 = 9.42e-15;  // [g], ~ a 0.1 um sphere
+}  // namespace
+
+TEST(PaperContact, SpringHoldsASubCriticalStretchWithItsElasticForce) {
+  const ContactParams p = spring_params();
+  const double delta = 2e-9;
+  ContactInput in = head_on(r0, r0, delta, 2 * r0);  // approaching: F_el = k_in delta / 2
+  in.w = 2.0 / m0;
+  const double f_el = 0.5 * p.k_in * delta;
+  const double xi_c = p.mu_s * f_el / p.k_t();  // the stretch where it slides
+  in.xi = {0.0, 0.3 * xi_c, -0.4 * xi_c};       // |xi| = 0.5 xi_c, at rest
+  const auto out = paper_contact(p, in);
+  EXPECT_DOUBLE_EQ(p.k_t(), p.k_out() / 7.0);
+  EXPECT_NEAR(out.force_i.y, p.k_t() * in.xi.y, 1e-12 * p.mu_s * f_el);  // pulls i along j's displacement
+  EXPECT_NEAR(out.force_i.z, p.k_t() * in.xi.z, 1e-12 * p.mu_s * f_el);
+  EXPECT_NEAR(out.force_i.x, -f_el, 1e-9 * f_el);  // the normal force as before
+  EXPECT_EQ(out.xi.y, in.xi.y);                   // at rest the stretch stays
+  EXPECT_EQ(out.xi.z, in.xi.z);
+}
+
+TEST(PaperContact, SpringStretchGrowsBySlipTimesDtAndIsDampedByItsRestitution) {
+  const ContactParams p = spring_params();
+  ContactInput in = head_on(r0, 0.5 * r0, 2e-9, 2 * r0);
+  const double mi = m0, mj = m0 / 8.0;
+  in.w = 1.0 / mi + 1.0 / mj;
+  in.vj = {0.0, 1e-3, 0.0};  // j's contact point moves along +y relative to i's [cm/s]
+  const auto out = paper_contact(p, in);
+  EXPECT_DOUBLE_EQ(out.xi.y, 1e-3 * p.dt);
+  const double q = in.d / (in.ri + in.rj);
+  const double mt = 1.0 / ((1.0 + 2.5 * q * q) * in.w);
+  // damping ratio of an oscillator whose restitution is sqrt(k_out / k_in): exp(-zeta pi / sqrt(1 - zeta^2)) = eps
+  const double zeta = p.tangential_damping_ratio();
+  EXPECT_NEAR(std::exp(-zeta * M_PI / std::sqrt(1.0 - zeta * zeta)), std::sqrt(p.k_out_over_k_in), 1e-12);
+  const double eta = 2.0 * zeta * std::sqrt(p.k_t() * mt);
+  EXPECT_NEAR(out.force_i.y, p.k_t() * out.xi.y + eta * 1e-3, 1e-12 * eta * 1e-3);
+}
+
+TEST(PaperContact, SpringSlidesWithTheKineticForceBeyondTheCoulombLimit) {
+  const ContactParams p = spring_params();
+  const double delta = 2e-9;
+  ContactInput in = head_on(r0, r0, delta, 2 * r0);
+  in.w = 2.0 / m0;
+  const double f_el = 0.5 * p.k_in * delta, fmax = p.mu_s * f_el;
+  in.xi = {0.0, 0.0, 3.0 * fmax / p.k_t()};  // stretched beyond what friction holds
+  in.vj = {0.0, 0.0, 0.5};
+  const auto out = paper_contact(p, in);
+  EXPECT_NEAR(norm(Vec3{0.0, out.force_i.y, out.force_i.z}), fmax, 1e-12 * fmax);  // the paper's mu_s F_el
+  EXPECT_GT(out.force_i.z, 0.0);
+  EXPECT_NEAR(out.xi.z, out.force_i.z / p.k_t(), 1e-12 * std::abs(out.xi.z));  // the spring keeps what it carries
+  // and the kinetic law at the same slip gives the same force
+  ContactParams kin = p;
+  kin.sliding_law = SlidingLaw::kinetic;
+  EXPECT_NEAR(paper_contact(kin, in).force_i.z, out.force_i.z, 1e-12 * fmax);
+}
+
+TEST(PaperContact, SpringStretchIsTurnedIntoTheTangentPlaneWithItsLength) {
+  const ContactParams p = spring_params();
+  ContactInput in = head_on(r0, r0, 2e-9, 2 * r0);
+  in.w = 2.0 / m0;
+  const double xi_c = p.mu_s * 0.5 * p.k_in * 2e-9 / p.k_t();
+  in.xi = Vec3{0.6, 0.0, 0.8} * (0.1 * xi_c);  // the contact turned: part of the old stretch is normal now
+  const auto out = paper_contact(p, in);
+  EXPECT_NEAR(out.xi.x, 0.0, 1e-15 * xi_c);
+  EXPECT_NEAR(norm(out.xi), 0.1 * xi_c, 1e-12 * xi_c);
+  EXPECT_GT(out.xi.z, 0.0);
+  // with sliding switched off there is no tangential force and no stretch
+  ContactParams off = p;
+  off.sliding = false;
+  const auto none = paper_contact(off, in);
+  EXPECT_EQ(none.force_i.z, 0.0);
+  EXPECT_EQ(norm2(none.xi), 0.0);
+}

@@ -20,8 +20,10 @@ using namespace dustagg::contact_batch;
 
 struct Case {
   std::vector<ContactInput> in;
-  std::vector<double> batch;  // the chunks, the last one padded with copies of pair 0
+  std::vector<double> batch;   // the chunks, the last one padded with copies of pair 0
+  std::vector<double> spring;  // the spring law's chunks, the same way
   double get(std::size_t k, Field f) const { return batch[at(k, f)]; }
+  double get(std::size_t k, SpringField f) const { return spring[at(k, f)]; }
 };
 
 Case make_case(std::size_t n, unsigned seed) {
@@ -31,6 +33,7 @@ Case make_case(std::size_t n, unsigned seed) {
   Case c;
   const std::size_t chunks = (n + lanes - 1) / lanes;
   c.batch.assign(chunks * chunk_size, 0.0);
+  c.spring.assign(chunks * spring_chunk_size, 0.0);
   for (std::size_t k = 0; k < n; ++k) {
     ContactInput in{};
     in.ri = r(rng);
@@ -51,27 +54,40 @@ Case make_case(std::size_t n, unsigned seed) {
       in.wi = Vec3{u(rng), u(rng), u(rng)} * 1e4;
       in.wj = k % 3 == 0 ? in.wi : Vec3{u(rng), u(rng), u(rng)} * 1e4;
     }
+    // spring law: stretches from none to ~1e-9 cm with a normal component,
+    // so that both the held and the sliding branch are taken
+    if (k % 4 != 1) in.xi = Vec3{u(rng), u(rng), u(rng)} * (k % 4 == 0 ? 1e-6 : k % 4 == 2 ? 1e-9 : 1e-12);
+    in.w = 1.0 / (2.25 * in.ri * in.ri * in.ri * 4.18879) + 1.0 / (2.25 * in.rj * in.rj * in.rj * 4.18879);
     const Vec3 dv = in.vj - in.vi;
-    const double vals[15] = {dx.x, dx.y, dx.z, in.d2_prev, in.ri, in.rj, dv.x, dv.y, dv.z,
-                             in.wi.x, in.wi.y, in.wi.z, in.wj.x, in.wj.y, in.wj.z};
+    const double vals[n_inputs] = {dx.x, dx.y, dx.z, in.d2_prev, in.ri, in.rj, dv.x, dv.y, dv.z,
+                                   in.wi.x, in.wi.y, in.wi.z, in.wj.x, in.wj.y, in.wj.z};
     for (std::size_t q = 0; q < n_inputs; ++q) c.batch[at(k, Field(q))] = vals[q];
+    const double svals[n_spring_inputs] = {in.xi.x, in.xi.y, in.xi.z, in.w};
+    for (std::size_t q = 0; q < n_spring_inputs; ++q) c.spring[at(k, SpringField(q))] = svals[q];
     c.in.push_back(in);
   }
-  for (std::size_t k = n; k < chunks * lanes; ++k)
+  for (std::size_t k = n; k < chunks * lanes; ++k) {
     for (std::size_t q = 0; q < n_inputs; ++q) c.batch[at(k, Field(q))] = c.batch[at(0, Field(q))];
+    for (std::size_t q = 0; q < n_spring_inputs; ++q) c.spring[at(k, SpringField(q))] = c.spring[at(0, SpringField(q))];
+  }
   return c;
 }
 
-void run_batch(const ContactParams& p, Case& c) { evaluate(p, c.batch.data(), c.batch.size() / chunk_size); }
+void run_batch(const ContactParams& p, Case& c) {
+  evaluate(p, c.batch.data(), c.batch.size() / chunk_size, c.spring.data());
+}
 
+// Every switch, with either sliding law.
 std::vector<ContactParams> all_switches() {
   std::vector<ContactParams> ps;
-  for (int m = 0; m < 8; ++m) {
+  for (int m = 0; m < 16; ++m) {
     ContactParams p;
     p.k_in = 1.05e3;
     p.cohesion = m & 1;
     p.sliding = m & 2;
     p.rolling = m & 4;
+    p.sliding_law = m & 8 ? SlidingLaw::spring : SlidingLaw::kinetic;
+    p.dt = 1e-11;
     ps.push_back(p);
   }
   return ps;
@@ -97,7 +113,8 @@ TEST(PaperContactBatch, MatchesThePaperContactKernel) {
         for (int q = 0; q < 3; ++q)
           EXPECT_LE(rel(got[v][q], want[v][q], scale), 1e-14)
               << "pair " << k << " output " << v << " component " << q << " cohesion " << p.cohesion
-              << " sliding " << p.sliding << " rolling " << p.rolling;
+              << " sliding " << p.sliding << " rolling " << p.rolling << " spring "
+              << (p.sliding_law == SlidingLaw::spring);
       }
     }
   }
@@ -110,8 +127,11 @@ TEST(PaperContactBatch, AgreesBitForBitWithThePaperContactKernel) {
   Case c = make_case(37, 99);
   for (const ContactParams& p : all_switches()) {
     run_batch(p, c);
+    std::size_t slid = 0, held = 0;  // spring law: both branches must be taken
     for (std::size_t k = 0; k < c.in.size(); ++k) {
       const ContactOutput ref = paper_contact(p, c.in[k]);
+      if (p.sliding_law == SlidingLaw::spring && p.sliding)
+        ++(norm2(ref.xi) < 0.99 * norm2(c.in[k].xi) ? slid : held);
       EXPECT_EQ(c.get(k, FX), ref.force_i.x);
       EXPECT_EQ(c.get(k, FY), ref.force_i.y);
       EXPECT_EQ(c.get(k, FZ), ref.force_i.z);
@@ -121,6 +141,15 @@ TEST(PaperContactBatch, AgreesBitForBitWithThePaperContactKernel) {
       EXPECT_EQ(c.get(k, TJX), ref.torque_j.x);
       EXPECT_EQ(c.get(k, TJY), ref.torque_j.y);
       EXPECT_EQ(c.get(k, TJZ), ref.torque_j.z);
+      if (p.sliding_law == SlidingLaw::spring) {
+        EXPECT_EQ(c.get(k, XNX), ref.xi.x);
+        EXPECT_EQ(c.get(k, XNY), ref.xi.y);
+        EXPECT_EQ(c.get(k, XNZ), ref.xi.z);
+      }
+    }
+    if (p.sliding_law == SlidingLaw::spring && p.sliding) {
+      EXPECT_GE(slid, 5u);
+      EXPECT_GE(held, 5u);
     }
   }
 }
