@@ -58,7 +58,7 @@ def read(path):
     return header, rows
 
 
-PROBES = (1e-5, 1.25e-4, 2.5e-4)
+PROBE_COLUMN = re.compile(r"^touching (\S+) at ([0-9eE.+\-/]+) s$")  # e.g. "touching 0.5c at 1e-5/1.25e-4/2.5e-4 s"
 
 
 def mean_se(d):
@@ -71,19 +71,26 @@ def mean_se(d):
 
 
 def probe_rows(header, rows, runs, n_cols):
-    """Per row: {run: [touching at 1e-5, 1.25e-4, 2.5e-4 s, at the end]}; None without the probe columns."""
-    names = [f"touching {r} at 1e-5/1.25e-4/2.5e-4 s" for r in runs]
-    if any(n not in header for n in names):
-        return None
-    p_cols = [header.index(n) for n in names]
-    return [{r: [int(x) for x in row[p].split("/")] + [int(row[n])] for r, p, n in zip(runs, p_cols, n_cols)}
-            for row in rows]
+    """The probe times named by the table's header (strings, as written) and, per row, {run: [touching at each probe time, at the
+    end]}; (None, None) without the probe columns."""
+    cols, probes = {}, None
+    for k, h in enumerate(header):
+        m = PROBE_COLUMN.match(h)
+        if m:
+            times = tuple(m.group(2).split("/"))  # as the table writes them
+            if probes is not None and times != probes:
+                sys.exit(f"closure_summary: probe columns name different times: {probes} and {times}")
+            probes, cols[m.group(1)] = times, k
+    if any(r not in cols for r in runs):
+        return None, None
+    return probes, [{r: [int(x) for x in row[cols[r]].split("/")] + [int(row[n])] for r, n in zip(runs, n_cols)}
+                    for row in rows]
 
 
-def late_closures(prow, runs, max_time, what):
+def late_closures(prow, runs, probes, max_time, what):
     if not prow:
         return
-    times = PROBES + (max_time,)
+    times = tuple(float(t) for t in probes) + (max_time,)
     ref = runs[0]
     factor = {r: float(r[:-1]) for r in runs}  # "0.5c" -> 0.5
 
@@ -91,21 +98,22 @@ def late_closures(prow, runs, max_time, what):
         c = row[r]
         return [x - c[0] for x in c]
 
-    print(f"Late closures L(t) = touching(t) - touching(1e-5 s), summed over {what} "
+    print(f"Late closures L(t) = touching(t) - touching({probes[0]} s), summed over {what} "
           f"(end = {max_time:g} s):\n")
-    print("| run | collisions | touching at 1e-5 s | L(1.25e-4 s) | L(2.5e-4 s) | L(end) |")
-    print("|---|---|---|---|---|---|")
+    print(f"| run | collisions | touching at {probes[0]} s | "
+          + " | ".join(f"L({t} s)" for t in probes[1:]) + " | L(end) |")
+    print("|---" * (len(probes) + 3) + "|")
     for r in runs:
         rs = [row for row in prow if r in row]
-        tot = [sum(late(row, r)[i] for row in rs) for i in (1, 2, 3)]
-        print(f"| {r} | {len(rs)} | {sum(row[r][0] for row in rs)} | {tot[0]:+d} | {tot[1]:+d} | {tot[2]:+d} |")
+        tot = [sum(late(row, r)[i] for row in rs) for i in range(1, len(times))]
+        print(f"| {r} | {len(rs)} | {sum(row[r][0] for row in rs)} | " + " | ".join(f"{x:+d}" for x in tot) + " |")
     print()
     print(f"| run | same t: L_F(t) - L_{ref}(t) per collision | t scaled: L_F(t) - L_{ref}(F t) per collision |")
     print("|---|---|---|")
     for r in runs[1:]:
         rs = [row for row in prow if r in row and ref in row]
         rel = factor[r] / factor[ref]
-        m1, s1 = mean_se([late(row, r)[3] - late(row, ref)[3] for row in rs])
+        m1, s1 = mean_se([late(row, r)[-1] - late(row, ref)[-1] for row in rs])
         scaled = "-"
         for i in range(len(times) - 1, 0, -1):  # largest t with rel * t a probe time
             j = next((j for j, t in enumerate(times) if abs(t - rel * times[i]) < 1e-9 * t), None)
@@ -131,7 +139,7 @@ def main():
             sys.exit(__doc__)
     if not args:
         sys.exit(__doc__)
-    pooled, pooled_runs = [], []
+    pooled, pooled_runs, pooled_probes = [], [], None
     for path in args:
         header, rows = read(path)
         if header is None:
@@ -151,14 +159,15 @@ def main():
             more, fewer = sum(x > 0 for x in d), sum(x < 0 for x in d)
             print(f"| {runs[k]} | {more + fewer} | {more} | {fewer} | {sum(d):+d} | {sign_test(more, more + fewer):.3f} |")
         print()
-        prow = probe_rows(header, rows, runs, n_cols)
-        late_closures(prow, runs, max_time, f"{len(rows)} collisions")
-        if prow and (not pooled_runs or runs[0] == pooled_runs[0]):
+        probes, prow = probe_rows(header, rows, runs, n_cols)
+        late_closures(prow, runs, probes, max_time, f"{len(rows)} collisions")
+        if prow and (not pooled_runs or (runs[0] == pooled_runs[0] and probes == pooled_probes)):
+            pooled_probes = probes
             pooled += prow
             pooled_runs += [r for r in runs if r not in pooled_runs]
     if pool and pooled:
         print("## All files pooled\n")
-        late_closures(pooled, pooled_runs, max_time, "the collisions of all files that have the run")
+        late_closures(pooled, pooled_runs, pooled_probes, max_time, "the collisions of all files that have the run")
 
 
 if __name__ == "__main__":
