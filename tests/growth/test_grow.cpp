@@ -179,6 +179,38 @@ TEST(Grow, ResumeFromAStageEqualsTheUninterruptedRun) {
   EXPECT_TRUE(records_identical(full.records, resumed2.records));
 }
 
+// The spring sliding law keeps a stretch per contact, but only within a
+// collision (a new engine starts with none), so a checkpoint between
+// collisions, which holds no stretch, resumes bit for bit too. Fails if the
+// stretch is ever carried from one collision to the next without being
+// checkpointed.
+TEST(Grow, ResumeWithTheSpringSlidingLawEqualsTheUninterruptedRun) {
+  const GrowthPlan plan = monomer_plan(6, 23);
+  EngineConfig ec;
+  ec.contact.sliding_law = SlidingLaw::spring;
+  const std::uint32_t k = 3;
+  std::optional<GrowthState> snapshot;
+  GrowthCallbacks cb;
+  cb.on_stage = [&](const GrowthState& st) {
+    if (st.projectiles_used == k) snapshot = st;
+  };
+  const GrowthState full = grow(plan, ec, CollisionSettings{}, cb);
+  ASSERT_TRUE(snapshot);
+  growth_test::TempDir dir("resume_spring");
+  const std::string path = dir.file("stage.txt");
+  io::write_aggregate(path, snapshot->aggregate, nlohmann::ordered_json::object());
+  GrowthState from_file;
+  from_file.aggregate = io::read_aggregate_state(path, ec.density);
+  from_file.records = snapshot->records;
+  from_file.projectiles_used = k;
+  const GrowthState resumed = grow(plan, ec, CollisionSettings{}, {}, from_file);
+  EXPECT_TRUE(stores_identical(full.aggregate, resumed.aggregate));
+  EXPECT_TRUE(records_identical(full.records, resumed.records));
+  // and the law is in effect: the kinetic law grows another aggregate from the same seed
+  const GrowthState kinetic = grow(plan, EngineConfig{}, CollisionSettings{});
+  EXPECT_FALSE(stores_identical(full.aggregate, kinetic.aggregate));
+}
+
 // Same plan and seed: bit-identical state; another seed: another aggregate.
 TEST(Grow, SameSeedIsBitIdenticalOtherSeedDiffers) {
   const GrowthState a = grow(monomer_plan(5, 77), EngineConfig{}, CollisionSettings{});
