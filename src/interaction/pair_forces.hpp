@@ -21,14 +21,16 @@
 // contact carries a tangential stretch from one call to the next: kept here
 // per pair (i, j), for the pairs in contact at the last call (a pair that
 // loses contact forgets it). One call is one time step; clear_history()
-// forgets every stretch (after the sphere set was edited).
+// forgets every stretch (after the sphere set was edited). The stretches are
+// a flat list in the order the contacts were summed (rows ascending, each
+// row's contacts together), so a row's previous stretches are found by a
+// cursor that only moves forward and a short scan: no allocation per step.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
 #include <span>
-#include <unordered_map>
 #include <stdexcept>
 #include <vector>
 
@@ -106,15 +108,16 @@ class PairForces {
   // Spring law: elastic energy of the contacts' stretches, k_t |xi|^2 / 2 summed [erg].
   double spring_energy(const ContactParams& p) const {
     double e = 0.0;
-    for (const auto& [key, xi] : stretch_) e += norm2(xi);
+    for (const Stretch& x : stretch_) e += norm2(x.xi);
     return 0.5 * p.k_t() * e;
   }
   // Spring law: forget every contact's stretch.
   void clear_history() { stretch_.clear(); }
   // Spring law: the stretch of pair (i, j), i < j, after the last call (zero if not in contact).
   Vec3 stretch(std::uint32_t i, std::uint32_t j) const {
-    const auto it = stretch_.find(pair_key(i, j));
-    return it == stretch_.end() ? Vec3{} : it->second;
+    for (const Stretch& x : stretch_)
+      if (x.key == pair_key(i, j)) return x.xi;
+    return Vec3{};
   }
 
  private:
@@ -173,8 +176,24 @@ class PairForces {
   std::vector<Acc4> force_, torque_;              // the sums, copied to the store at the end
   static std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) { return static_cast<std::uint64_t>(i) << 32 | j; }
   bool spring_ = false;                                 // this call uses the spring law
-  std::unordered_map<std::uint64_t, Vec3> stretch_;     // spring law: stretch per contact after the last call
-  std::unordered_map<std::uint64_t, Vec3> stretch_next_;
+  struct Stretch {
+    std::uint64_t key;  // pair_key(i, j)
+    Vec3 xi;
+  };
+  // Spring law: the stretch of each contact of the last call, rows ascending
+  // (contacts of one row together, in the row's partner order then).
+  std::vector<Stretch> stretch_, stretch_next_;
+  std::size_t cursor_ = 0;  // first entry of stretch_ whose row is not below the row being listed
+  // The stretch of contact (i, j) at the last call, zero if it was not in
+  // contact; rows must be asked for in ascending order within one call.
+  Vec3 previous_stretch(std::uint32_t i, std::uint32_t j) {
+    const std::size_t n = stretch_.size();
+    while (cursor_ < n && (stretch_[cursor_].key >> 32) < i) ++cursor_;
+    const std::uint64_t key = pair_key(i, j);
+    for (std::size_t k = cursor_; k < n && (stretch_[k].key >> 32) == i; ++k)
+      if (stretch_[k].key == key) return stretch_[k].xi;
+    return Vec3{};
+  }
   std::vector<double> spring_batch_;                    // spring law: the batch's stretches, in chunks (contact_batch)
 };
 
@@ -298,8 +317,7 @@ inline std::size_t PairForces::list_contacts(std::uint32_t i, std::span<const st
     q[WJY * lanes] = wj.y;
     q[WJZ * lanes] = wj.z;
     if constexpr (Spring) {
-      const auto it = stretch_.find(pair_key(i, j));
-      const Vec3 xi = it == stretch_.end() ? Vec3{} : it->second;
+      const Vec3 xi = previous_stretch(i, j);
       double* g = spring_batch_.data() + at(nc, XIX);
       g[XIX * lanes] = xi.x;
       g[XIY * lanes] = xi.y;
@@ -344,7 +362,7 @@ inline void PairForces::flush(const ContactParams& p, std::size_t nc, PairForceR
       res.signature += contact_hash(r.i, j);
       if constexpr (Spring) {
         const double* g = spring_batch_.data() + at(c, XNX) - XNX * lanes;
-        stretch_next_[pair_key(r.i, j)] = {g[XNX * lanes], g[XNY * lanes], g[XNZ * lanes]};
+        stretch_next_.push_back({pair_key(r.i, j), {g[XNX * lanes], g[XNY * lanes], g[XNZ * lanes]}});
       }
     }
     res.contacts += static_cast<std::uint32_t>(r.c1 - r.c0);
@@ -403,7 +421,10 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
   if (n >= 2 && source.rows() != n) throw std::logic_error("PairForces: pair source not built for this sphere set");
   spring_ = p.sliding_law == SlidingLaw::spring;
   pack(s, source.longest_row());
-  if (spring_) stretch_next_.clear();
+  if (spring_) {
+    stretch_next_.clear();
+    cursor_ = 0;
+  }
   const std::uint32_t rows = n < 2 ? 0 : source.rows();
   if (source.has_far()) {
     if (refresh_far || far_force_.size() != n) {
