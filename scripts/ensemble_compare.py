@@ -125,7 +125,8 @@ def main():
         lines.append(f"| {name} | {xa.mean():.4f} +- {ea:.4f} | {xb.mean():.4f} +- {eb:.4f} | {z:+.2f} | {d:.3f} | {p:.3f} |")
     lines += ["", f"Cost: A {cost['A'][1] / args.seeds:.3g} steps and {cost['A'][0] / args.seeds:.1f} s per aggregate; "
                   f"B {cost['B'][1] / args.seeds:.3g} steps and {cost['B'][0] / args.seeds:.1f} s per aggregate "
-                  f"(wall, {args.jobs} at a time)."]
+                  + ("(wall, as recorded in the files)." if args.a_files and args.b_files
+                     else f"(wall, {args.jobs} at a time).")]
     report = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "report.md"), "w") as f:
         f.write(report)
