@@ -4,9 +4,11 @@ monomers (defaults: 1000 K, lognormal radii), one run per size, one core each.
 
 Grows `dustagg grow --N n --seed S` for each n of `--sizes` into `--out`
 (finished runs are kept and reused, so an interrupted benchmark resumes) and
-prints a Markdown table: wall time, collisions, total steps, mean and median
-steps per collision, collisions that ran to max_time, mean particle-steps per
-second (sum over collisions of N x steps / wall).
+prints a Markdown table: wall time, CPU time (one core's cost; also right on a
+shared machine), collisions, total steps, mean and median steps per
+collision, collisions that ran to max_time, mean particle-steps per second
+(sum over collisions of N x steps / CPU time, or / wall time for files that
+predate cpu_time_s).
 
 Aggregates grown elsewhere (e.g. the aggregates of a fragment library, which
 are grown the same way) are summarised with `--files A.txt B.txt ...`.
@@ -34,8 +36,8 @@ def main():
     args = ap.parse_args()
     if not args.files and not args.out:
         sys.exit("growth_benchmark: give --out DIR (to grow) or --files (to summarise)")
-    rows = ["| N | wall [s] | wall [min] | collisions | total steps | mean steps/collision | median steps/collision "
-            "| ran to max_time | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|"]
+    rows = ["| N | wall [s] | wall [min] | CPU [s] | collisions | total steps | mean steps/collision "
+            "| median steps/collision | ran to max_time | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|---|"]
     paths = list(args.files)
     for n in ([] if args.files else args.sizes):
         os.makedirs(args.out, exist_ok=True)
@@ -61,9 +63,11 @@ def main():
         psteps = sum((c["index"] + 1) * j["M"] * c["steps"] for c in cs)
         unsettled = sum(1 for c in cs if not c["settled"])
         wall = j["wall_time_s"]
+        cpu = j.get("cpu_time_s")  # absent in files of builds before it was recorded
+        cpu_s = f"{cpu:.0f}" if cpu is not None else "-"
         n = j["N"]
-        rows.append(f"| {n} | {wall:.0f} | {wall / 60:.1f} | {len(cs)} | {total:.3g} | {total / len(cs):.3g} | "
-                    f"{median:.3g} | {unsettled} | {psteps / wall:.3g} |")
+        rows.append(f"| {n} | {wall:.0f} | {wall / 60:.1f} | {cpu_s} | {len(cs)} | {total:.3g} | {total / len(cs):.3g} | "
+                    f"{median:.3g} | {unsettled} | {psteps / (cpu or wall):.3g} |")
     print(f"Command: `{shlex.join(sys.argv)}`\n")
     print("\n".join(rows))
 

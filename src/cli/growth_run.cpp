@@ -1,6 +1,7 @@
 #include "cli/growth_run.hpp"
 
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -23,8 +24,11 @@ Projectile stage_of(const SphereStore& s) {
   return p;
 }
 
+// CPU time of this process since c0 [s] (growth is single-threaded: one core's time).
+double cpu_seconds(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
+
 nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOptions& opt, const GrowthState& st,
-                                double wall, bool complete) {
+                                double wall, double cpu, bool complete) {
   nlohmann::ordered_json j;
   j["program"] = "dustagg";
   j["version"] = version;
@@ -37,6 +41,7 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
   j["weld"] = g.plan.weld;
   j["projectiles_used"] = st.projectiles_used;
   j["wall_time_s"] = wall;
+  j["cpu_time_s"] = cpu;
   j["config"] = opt.config;
   auto recs = nlohmann::ordered_json::array();
   for (const auto& r : st.records) recs.push_back(io::to_json(r));
@@ -48,6 +53,7 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
 struct Checkpoint {
   GrowthState state;
   double wall = 0.0;  // wall time of the runs that made it [s]
+  double cpu = 0.0;   // their CPU time [s]
 };
 
 std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
@@ -61,6 +67,7 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
   Checkpoint cp;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);
+  cp.cpu = j.value("cpu_time_s", 0.0);
   st.aggregate = io::read_aggregate_state(partial, density);
   st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
   for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
@@ -80,6 +87,7 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages) {
   using clock = std::chrono::steady_clock;
   const auto t0 = clock::now();
+  const std::clock_t c0 = std::clock();
   const std::string partial = g.output + ".partial";
   GrowthRunResult res;
 
@@ -88,11 +96,12 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (library) plan.library = &*library;
 
   std::optional<GrowthState> resume;
-  double wall_before = 0.0;  // of the runs that made the checkpoint: wall_time_s is the total
+  double wall_before = 0.0, cpu_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
   if (opt.resume) {
     if (std::optional<Checkpoint> cp = load_checkpoint(partial, opt, g.engine.density)) {
       resume = std::move(cp->state);
       wall_before = cp->wall;
+      cpu_before = cp->cpu;
     }
     if (resume && keep_stages)
       throw ConfigError("--resume", "\"" + partial + "\"", "cannot resume a run that keeps every stage; start it again");
@@ -107,7 +116,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
     if (st.projectiles_used < plan.C)
-      io::write_aggregate(partial, st.aggregate, metadata(g, opt, st, wall_before + wall, false));
+      io::write_aggregate(partial, st.aggregate,
+                          metadata(g, opt, st, wall_before + wall, cpu_before + cpu_seconds(c0), false));
     if (opt.quiet || st.records.empty()) return;
     const CollisionRecord& r = st.records.back();
     // cost of a collision ~ spheres in it: projectiles p < P weigh sum p (in M units)
@@ -126,7 +136,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
   io::write_aggregate(g.output, res.state.aggregate,
-                      metadata(g, opt, res.state, wall_before + res.wall_seconds, true));
+                      metadata(g, opt, res.state, wall_before + res.wall_seconds, cpu_before + cpu_seconds(c0), true));
   if (g.snapshots && keep_stages)
     io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
   std::filesystem::remove(partial);

@@ -164,12 +164,13 @@ TEST(CliGrow, AggregateFileRoundTripsBitForBit) {
 
 // Writes PATH.partial as the CLI does after stage k (metadata, then state).
 void write_checkpoint(const std::string& out, const GrowthState& st, const nlohmann::json& config,
-                      double wall_time_s = 0.0) {
+                      double wall_time_s = 0.0, double cpu_time_s = 0.0) {
   nlohmann::ordered_json meta;
   meta["program"] = "dustagg";
   meta["complete"] = false;
   meta["projectiles_used"] = st.projectiles_used;
   meta["wall_time_s"] = wall_time_s;
+  meta["cpu_time_s"] = cpu_time_s;
   meta["config"] = config;
   auto recs = nlohmann::ordered_json::array();
   for (const auto& r : st.records) recs.push_back(io::to_json(r));
@@ -197,7 +198,7 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   ASSERT_EQ(st.projectiles_used, 3u);
   fs::remove(out);
   fs::remove(out + ".json");
-  write_checkpoint(out, st, config, 1000.0);  // as if the first 3 projectiles had taken 1000 s
+  write_checkpoint(out, st, config, 1000.0, 700.0);  // as if the first 3 projectiles had taken 1000 s (700 s of CPU)
 
   r = run_dustagg("grow --N 6 --seed 11 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
@@ -209,6 +210,10 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   const double wall = read_json(out + ".json")["wall_time_s"].get<double>();
   EXPECT_GT(wall, 1000.0);
   EXPECT_LT(wall, 1000.0 + 600.0);
+  // and so is cpu_time_s, which the resumed run's own CPU time adds to
+  const double cpu = read_json(out + ".json")["cpu_time_s"].get<double>();
+  EXPECT_GT(cpu, 700.0);
+  EXPECT_LT(cpu, 700.0 + 600.0);
   EXPECT_FALSE(fs::exists(out + ".partial")) << "checkpoint left behind";
 
   // a checkpoint made with another configuration is refused, naming --resume
