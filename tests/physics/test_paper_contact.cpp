@@ -229,3 +229,41 @@ TEST(PaperContact, SpringStretchIsTurnedIntoTheTangentPlaneWithItsLength) {
   EXPECT_EQ(none.force_i.z, 0.0);
   EXPECT_EQ(norm2(none.xi), 0.0);
 }
+
+// Derivation as for the kinetic law above: the spring's force (elastic and
+// damping parts, held or capped) acts at the one contact point, equal and
+// opposite on i and j, so the contact's total angular momentum change is
+// zero for unequal radii too. Both branches, in a general orientation.
+TEST(PaperContact, SpringFrictionConservesAngularMomentum) {
+  ContactParams p = spring_params();
+  const double ri = r0, rj = 0.37 * r0, delta = 2e-9;
+  const Vec3 xi_pos{0.1 * r0, -0.2 * r0, 0.3 * r0};
+  const Vec3 nn = Vec3{0.3, -0.5, 0.81} / norm(Vec3{0.3, -0.5, 0.81});
+  ContactInput in{};
+  in.n = nn;
+  in.d = ri + rj - delta;
+  in.d2 = in.d * in.d;
+  in.d2_prev = 1.0;  // receding: k_out
+  in.ri = ri;
+  in.rj = rj;
+  in.w = 1.0 / m0 + 1.0 / (0.05 * m0);
+  in.vi = {1e-4, 4e-4, -2e-4};
+  in.vj = {-1e-3, 3e-4, 5e-4};
+  in.wi = {10.0, -30.0, 20.0};
+  in.wj = {-5.0, 1.0, 70.0};
+  const Vec3 xj_pos = xi_pos + nn * in.d;
+  const double fmax = p.mu_s * 0.5 * p.k_out() * delta;
+  const Vec3 t1 = cross(nn, Vec3{1, 0, 0}) / norm(cross(nn, Vec3{1, 0, 0}));
+  int held = 0, slid = 0;
+  for (const double scale : {0.3, 5.0}) {  // a held stretch, then one beyond the Coulomb limit
+    in.xi = t1 * (scale * fmax / p.k_t());
+    const auto out = paper_contact(p, in);
+    const Vec3 ft = out.force_i - nn * dot(out.force_i, nn);
+    (norm(ft) < 0.999 * fmax ? held : slid) += 1;
+    const Vec3 total = cross(xi_pos, out.force_i) + cross(xj_pos, -out.force_i) + out.torque_i + out.torque_j;
+    EXPECT_GT(norm(out.torque_i), 0.0);
+    EXPECT_LT(norm(total), 1e-12 * norm(out.force_i) * norm(xj_pos)) << "stretch " << scale << " x critical";
+  }
+  EXPECT_EQ(held, 1);
+  EXPECT_EQ(slid, 1);
+}
