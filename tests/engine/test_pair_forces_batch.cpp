@@ -4,7 +4,9 @@
 // the same forces and torques bit for bit.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <vector>
 
 #include "core/rng.hpp"
@@ -103,4 +105,133 @@ TEST(PairForcesBatch, EqualsTheRowAtATimeLoopBitForBit) {
       }
     }
   }
+}
+
+namespace {
+// AllPairs' rows, each in reverse order (or not): a pair source whose partner
+// order changes between calls, as a rebuilt neighbour list's may.
+struct ReorderedPairs {
+  std::vector<std::vector<std::uint32_t>> rows_;
+  std::size_t longest = 0;
+  ReorderedPairs(const AllPairs& all, bool reverse) {
+    for (std::uint32_t i = 0; i < all.rows(); ++i) {
+      const auto r = all.row(i);
+      rows_.emplace_back(r.begin(), r.end());
+      if (reverse) std::reverse(rows_.back().begin(), rows_.back().end());
+      longest = std::max(longest, rows_.back().size());
+    }
+  }
+  std::span<const std::uint32_t> row(std::uint32_t i) const { return rows_[i]; }
+  std::span<const std::uint32_t> far_row(std::uint32_t) const { return {}; }
+  bool has_far() const { return false; }
+  std::uint32_t rows() const { return static_cast<std::uint32_t>(rows_.size()); }
+  std::size_t longest_row() const { return longest; }
+};
+}  // namespace
+
+// The spring law's per-contact stretch, as PairForces carries it from call to
+// call, against an independent bookkeeping: a map from pair (i, j) to the
+// stretch that paper_contact() returned at the last call, fed back as its
+// input, with the row-at-a-time summation. Over steps in which the spheres
+// move (contacts made and broken) and the partner order of the rows flips,
+// forces, torques and every stretch agree bit for bit.
+TEST(PairForcesBatch, SpringStretchHistoryEqualsAnIndependentBookkeeping) {
+  SphereStore a = porous_ballistic_aggregate(200, MonomerRadii{}, 2.25, 7);
+  Rng rng({13});
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    a.vel[i] = {rng.normal() * 0.3, rng.normal() * 0.3, rng.normal() * 0.3};
+    a.omega[i] = Vec3{rng.normal(), rng.normal(), rng.normal()} * 1e4;
+  }
+  ContactParams p;
+  p.sliding_law = SlidingLaw::spring;
+  p.dt = 2e-9;  // large, so that stretches reach the cap and contacts change within a few calls
+  const double rc = 4.0 * a.radius[0];
+  AllPairs all;
+  all.update(a);
+  PairForces pf;
+  std::map<std::uint64_t, Vec3> hist;  // the reference's stretches
+  int made = 0, broken = 0, capped = 0;
+  for (int step = 0; step < 20; ++step) {
+    const ReorderedPairs src(all, step % 2 == 1);
+    SphereStore b = a;
+    const PairForceResult ra = pf.compute(a, p, rc, src);
+    // reference: row at a time, in the same partner order
+    std::map<std::uint64_t, Vec3> next;
+    for (auto& f : b.force) f = {};
+    for (auto& t : b.torque) t = {};
+    {
+      const std::size_t n = b.size();
+      std::vector<double> gx(n), gy(n), gz(n), gr(n), fx(n), fy(n), fz(n), touch(n);
+      const double a64 = p.hamaker * (64.0 / 6.0);
+      for (std::uint32_t i = 0; i < src.rows(); ++i) {
+        const auto js = src.row(i);
+        const double ri = b.radius[i];
+        for (std::size_t k = 0; k < js.size(); ++k) {
+          gx[k] = b.pos[js[k]].x;
+          gy[k] = b.pos[js[k]].y;
+          gz[k] = b.pos[js[k]].z;
+          gr[k] = b.radius[js[k]];
+        }
+        detail::noncontact_row(js.size(), gx.data(), gy.data(), gz.data(), gr.data(), b.pos[i].x, b.pos[i].y,
+                               b.pos[i].z, ri, ri * ri * ri, rc, p.h_min, a64, fx.data(), fy.data(), fz.data(),
+                               touch.data());
+        Vec3 fi{};
+        for (std::size_t k = 0; k < js.size(); ++k) {
+          const Vec3 f{fx[k], fy[k], fz[k]};
+          fi += f;
+          b.force[js[k]] -= f;
+        }
+        for (std::size_t k = 0; k < js.size(); ++k) {
+          if (touch[k] == 0.0) continue;
+          const std::uint32_t j = js[k];
+          const Vec3 dx = b.pos[j] - b.pos[i];
+          ContactInput in;
+          in.d2 = norm2(dx);
+          in.d = std::sqrt(in.d2);
+          in.n = dx * (1.0 / in.d);
+          in.d2_prev = norm2(b.pos_prev[j] - b.pos_prev[i]);
+          in.ri = ri;
+          in.rj = b.radius[j];
+          in.vi = b.vel[i];
+          in.vj = b.vel[j];
+          in.wi = b.omega[i];
+          in.wj = b.omega[j];
+          const std::uint64_t key = static_cast<std::uint64_t>(i) << 32 | j;
+          const auto it = hist.find(key);
+          in.xi = it == hist.end() ? Vec3{} : it->second;
+          in.w = 1.0 / b.mass[i] + 1.0 / b.mass[j];
+          const ContactOutput out = paper_contact(p, in);
+          fi += out.force_i;
+          b.force[j] -= out.force_i;
+          b.torque[i] += out.torque_i;
+          b.torque[j] += out.torque_j;
+          next[key] = out.xi;
+          made += it == hist.end() && step > 0;
+          const Vec3 ft = out.force_i - in.n * dot(out.force_i, in.n);
+          capped += norm(ft) > 0.0 && norm(out.xi) > 0.0 &&
+                    std::abs(p.k_t() * norm(out.xi) - norm(ft)) < 1e-9 * norm(ft);
+        }
+        b.force[i] += fi;
+      }
+    }
+    for (const auto& [key, xi] : hist) broken += next.count(key) == 0;
+    hist = std::move(next);
+    EXPECT_EQ(ra.contacts, hist.size());
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      ASSERT_EQ(a.force[i], b.force[i]) << "step " << step << " sphere " << i;
+      ASSERT_EQ(a.torque[i], b.torque[i]) << "step " << step << " sphere " << i;
+    }
+    for (const auto& [key, xi] : hist)
+      ASSERT_EQ(pf.stretch(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)), xi)
+          << "step " << step;
+    // move on: positions by dt (contacts change), previous positions kept for the hysteresis
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      a.pos_prev[i] = a.pos[i];
+      a.pos[i] += a.vel[i] * p.dt * 100.0;
+    }
+  }
+  // the test covers what it claims
+  EXPECT_GT(made, 5);
+  EXPECT_GT(broken, 5);
+  EXPECT_GT(capped, 5);
 }
