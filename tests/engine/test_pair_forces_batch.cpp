@@ -19,14 +19,25 @@ using namespace dustagg;
 
 namespace {
 
-PairForceResult row_at_a_time(SphereStore& s, const ContactParams& p, double gap_cutoff, const AllPairs& src) {
+// The spring law's reference bookkeeping: each contact's stretch from the
+// last call (keyed i << 32 | j), fed to paper_contact() and replaced by what
+// it returns; and how many contacts were at the Coulomb cap (|F_t| = mu_s F_el).
+struct SpringHistory {
+  std::map<std::uint64_t, Vec3> stretch;
+  int capped = 0;
+};
+
+template <class Source>
+PairForceResult row_at_a_time(SphereStore& s, const ContactParams& p, double gap_cutoff, const Source& src,
+                              SpringHistory* hist = nullptr) {
+  std::map<std::uint64_t, Vec3> next;
   const std::size_t n = s.size();
   PairForceResult res;
   for (auto& f : s.force) f = {};
   for (auto& t : s.torque) t = {};
   std::vector<double> gx(n), gy(n), gz(n), gr(n), fx(n), fy(n), fz(n), touch(n);
   const double a64 = (p.cohesion ? p.hamaker : 0.0) * (64.0 / 6.0);
-  for (std::uint32_t i = 0; i + 1 < n; ++i) {
+  for (std::uint32_t i = 0; i < src.rows(); ++i) {
     const auto js = src.row(i);
     const double ri = s.radius[i];
     for (std::size_t k = 0; k < js.size(); ++k) {
@@ -59,6 +70,12 @@ PairForceResult row_at_a_time(SphereStore& s, const ContactParams& p, double gap
       in.vj = s.vel[j];
       in.wi = s.omega[i];
       in.wj = s.omega[j];
+      const std::uint64_t key = static_cast<std::uint64_t>(i) << 32 | j;
+      if (hist) {
+        const auto it = hist->stretch.find(key);
+        in.xi = it == hist->stretch.end() ? Vec3{} : it->second;
+        in.w = 1.0 / s.mass[i] + 1.0 / s.mass[j];
+      }
       const ContactOutput out = paper_contact(p, in);
       fi += out.force_i;
       s.force[j] -= out.force_i;
@@ -66,9 +83,15 @@ PairForceResult row_at_a_time(SphereStore& s, const ContactParams& p, double gap
       s.torque[j] += out.torque_j;
       ++res.contacts;
       res.signature += contact_hash(i, j);
+      if (hist) {
+        next[key] = out.xi;
+        const Vec3 ft = out.force_i - in.n * dot(out.force_i, in.n);
+        hist->capped += std::abs(norm(ft) - p.mu_s * out.f_elastic) < 1e-9 * norm(ft);
+      }
     }
     s.force[i] += fi;
   }
+  if (hist) hist->stretch = std::move(next);
   return res;
 }
 
@@ -149,79 +172,24 @@ TEST(PairForcesBatch, SpringStretchHistoryEqualsAnIndependentBookkeeping) {
   AllPairs all;
   all.update(a);
   PairForces pf;
-  std::map<std::uint64_t, Vec3> hist;  // the reference's stretches
-  int made = 0, broken = 0, capped = 0;
+  SpringHistory hist;  // the reference's stretches
+  int made = 0, broken = 0;
   for (int step = 0; step < 20; ++step) {
     const ReorderedPairs src(all, step % 2 == 1);
     SphereStore b = a;
     const PairForceResult ra = pf.compute(a, p, rc, src);
-    // reference: row at a time, in the same partner order
-    std::map<std::uint64_t, Vec3> next;
-    for (auto& f : b.force) f = {};
-    for (auto& t : b.torque) t = {};
-    {
-      const std::size_t n = b.size();
-      std::vector<double> gx(n), gy(n), gz(n), gr(n), fx(n), fy(n), fz(n), touch(n);
-      const double a64 = p.hamaker * (64.0 / 6.0);
-      for (std::uint32_t i = 0; i < src.rows(); ++i) {
-        const auto js = src.row(i);
-        const double ri = b.radius[i];
-        for (std::size_t k = 0; k < js.size(); ++k) {
-          gx[k] = b.pos[js[k]].x;
-          gy[k] = b.pos[js[k]].y;
-          gz[k] = b.pos[js[k]].z;
-          gr[k] = b.radius[js[k]];
-        }
-        detail::noncontact_row(js.size(), gx.data(), gy.data(), gz.data(), gr.data(), b.pos[i].x, b.pos[i].y,
-                               b.pos[i].z, ri, ri * ri * ri, rc, p.h_min, a64, fx.data(), fy.data(), fz.data(),
-                               touch.data());
-        Vec3 fi{};
-        for (std::size_t k = 0; k < js.size(); ++k) {
-          const Vec3 f{fx[k], fy[k], fz[k]};
-          fi += f;
-          b.force[js[k]] -= f;
-        }
-        for (std::size_t k = 0; k < js.size(); ++k) {
-          if (touch[k] == 0.0) continue;
-          const std::uint32_t j = js[k];
-          const Vec3 dx = b.pos[j] - b.pos[i];
-          ContactInput in;
-          in.d2 = norm2(dx);
-          in.d = std::sqrt(in.d2);
-          in.n = dx * (1.0 / in.d);
-          in.d2_prev = norm2(b.pos_prev[j] - b.pos_prev[i]);
-          in.ri = ri;
-          in.rj = b.radius[j];
-          in.vi = b.vel[i];
-          in.vj = b.vel[j];
-          in.wi = b.omega[i];
-          in.wj = b.omega[j];
-          const std::uint64_t key = static_cast<std::uint64_t>(i) << 32 | j;
-          const auto it = hist.find(key);
-          in.xi = it == hist.end() ? Vec3{} : it->second;
-          in.w = 1.0 / b.mass[i] + 1.0 / b.mass[j];
-          const ContactOutput out = paper_contact(p, in);
-          fi += out.force_i;
-          b.force[j] -= out.force_i;
-          b.torque[i] += out.torque_i;
-          b.torque[j] += out.torque_j;
-          next[key] = out.xi;
-          made += it == hist.end() && step > 0;
-          const Vec3 ft = out.force_i - in.n * dot(out.force_i, in.n);
-          capped += norm(ft) > 0.0 && norm(out.xi) > 0.0 &&
-                    std::abs(p.k_t() * norm(out.xi) - norm(ft)) < 1e-9 * norm(ft);
-        }
-        b.force[i] += fi;
-      }
-    }
-    for (const auto& [key, xi] : hist) broken += next.count(key) == 0;
-    hist = std::move(next);
-    EXPECT_EQ(ra.contacts, hist.size());
+    // reference: row at a time, in the same partner order, its own stretch map
+    const std::map<std::uint64_t, Vec3> before = hist.stretch;
+    row_at_a_time(b, p, rc, src, &hist);
+    for (const auto& [key, xi] : before) broken += hist.stretch.count(key) == 0;
+    if (step > 0)
+      for (const auto& [key, xi] : hist.stretch) made += before.count(key) == 0;
+    EXPECT_EQ(ra.contacts, hist.stretch.size());
     for (std::size_t i = 0; i < a.size(); ++i) {
       ASSERT_EQ(a.force[i], b.force[i]) << "step " << step << " sphere " << i;
       ASSERT_EQ(a.torque[i], b.torque[i]) << "step " << step << " sphere " << i;
     }
-    for (const auto& [key, xi] : hist)
+    for (const auto& [key, xi] : hist.stretch)
       ASSERT_EQ(pf.stretch(static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key)), xi)
           << "step " << step;
     // move on: positions by dt (contacts change), previous positions kept for the hysteresis
@@ -233,5 +201,5 @@ TEST(PairForcesBatch, SpringStretchHistoryEqualsAnIndependentBookkeeping) {
   // the test covers what it claims
   EXPECT_GT(made, 5);
   EXPECT_GT(broken, 5);
-  EXPECT_GT(capped, 5);
+  EXPECT_GT(hist.capped, 5);
 }

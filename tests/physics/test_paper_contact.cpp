@@ -27,6 +27,21 @@ ContactInput head_on(double ri, double rj, double delta, double d_prev) {
   in.rj = rj;
   return in;
 }
+
+// A contact in a general orientation, unequal radii (rj = 0.37 ri), receding
+// (k_out): i at xi_pos, j at xi_pos + n d. Velocities and spins are the caller's.
+const Vec3 oblique_xi{0.1 * r0, -0.2 * r0, 0.3 * r0};
+ContactInput oblique(double delta) {
+  const double ri = r0, rj = 0.37 * r0;
+  ContactInput in{};
+  in.n = Vec3{0.3, -0.5, 0.81} / norm(Vec3{0.3, -0.5, 0.81});
+  in.d = ri + rj - delta;
+  in.d2 = in.d * in.d;
+  in.d2_prev = 1.0;
+  in.ri = ri;
+  in.rj = rj;
+  return in;
+}
 }  // namespace
 
 TEST(PaperContact, HystereticSpringUsesKinOnApproachAndKoutOtherwise) {
@@ -98,16 +113,8 @@ TEST(PaperContact, SlidingFrictionConservesAngularMomentum) {
   ContactParams p = params();
   p.cohesion = false;
   p.rolling = false;
-  const double ri = r0, rj = 0.37 * r0, delta = 2e-9;
-  const Vec3 xi{0.1 * r0, -0.2 * r0, 0.3 * r0};
-  const Vec3 nn = Vec3{0.3, -0.5, 0.81} / norm(Vec3{0.3, -0.5, 0.81});
-  ContactInput in{};
-  in.n = nn;
-  in.d = ri + rj - delta;
-  in.d2 = in.d * in.d;
-  in.d2_prev = 1.0;
-  in.ri = ri;
-  in.rj = rj;
+  ContactInput in = oblique(2e-9);
+  const Vec3 xi = oblique_xi, nn = in.n;
   in.vi = {0.1, 0.4, -0.2};
   in.vj = {-1.0, 0.3, 0.5};
   in.wi = {1e4, -3e4, 2e4};
@@ -236,16 +243,9 @@ TEST(PaperContact, SpringStretchIsTurnedIntoTheTangentPlaneWithItsLength) {
 // zero for unequal radii too. Both branches, in a general orientation.
 TEST(PaperContact, SpringFrictionConservesAngularMomentum) {
   ContactParams p = spring_params();
-  const double ri = r0, rj = 0.37 * r0, delta = 2e-9;
-  const Vec3 xi_pos{0.1 * r0, -0.2 * r0, 0.3 * r0};
-  const Vec3 nn = Vec3{0.3, -0.5, 0.81} / norm(Vec3{0.3, -0.5, 0.81});
-  ContactInput in{};
-  in.n = nn;
-  in.d = ri + rj - delta;
-  in.d2 = in.d * in.d;
-  in.d2_prev = 1.0;  // receding: k_out
-  in.ri = ri;
-  in.rj = rj;
+  const double delta = 2e-9;
+  ContactInput in = oblique(delta);  // receding: k_out
+  const Vec3 xi_pos = oblique_xi, nn = in.n;
   in.w = 1.0 / m0 + 1.0 / (0.05 * m0);
   in.vi = {1e-4, 4e-4, -2e-4};
   in.vj = {-1e-3, 3e-4, 5e-4};
