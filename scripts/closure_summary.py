@@ -71,8 +71,8 @@ def mean_se(d):
 
 
 def probe_rows(header, rows, runs, n_cols):
-    """The probe times named by the table's header (strings, as written) and, per row, {run: [touching at each probe time, at the
-    end]}; (None, None) without the probe columns."""
+    """The probe times named by the table's header (strings, as written) and, per row,
+    {run: [touching at each probe time, at the end]}; (None, None) without the probe columns."""
     cols, probes = {}, None
     for k, h in enumerate(header):
         m = PROBE_COLUMN.match(h)

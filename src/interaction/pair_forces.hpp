@@ -127,7 +127,8 @@ class PairForces {
   static constexpr std::size_t block_partners = 512;
   static constexpr std::size_t block_contacts = 64;
 
-  void pack(const SphereStore& s, std::size_t longest_row);
+  // (spring: also size the spring law's batch)
+  void pack(const SphereStore& s, std::size_t longest_row, bool spring);
   // Pass 1 of row i into fx_.. at offset off.
   void stage(std::uint32_t i, std::span<const std::uint32_t> partners, const ContactParams& p, double gap_cutoff,
              std::size_t off);
@@ -175,7 +176,6 @@ class PairForces {
   std::vector<Acc4> far_force_;                   // forces of the far pairs at their last refresh
   std::vector<Acc4> force_, torque_;              // the sums, copied to the store at the end
   static std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) { return static_cast<std::uint64_t>(i) << 32 | j; }
-  bool spring_ = false;                                 // this call uses the spring law
   struct Stretch {
     std::uint64_t key;  // pair_key(i, j)
     Vec3 xi;
@@ -205,7 +205,7 @@ PairForceResult compute_pair_forces(SphereStore& s, const ContactParams& p, doub
   return k.compute(s, p, gap_cutoff, source);
 }
 
-inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
+inline void PairForces::pack(const SphereStore& s, std::size_t longest_row, bool spring) {
   const std::size_t n = s.size();
   packed_.resize(n);
   for (std::size_t i = 0; i < n; ++i) packed_[i] = {s.pos[i].x, s.pos[i].y, s.pos[i].z, s.radius[i]};
@@ -225,7 +225,7 @@ inline void PairForces::pack(const SphereStore& s, std::size_t longest_row) {
     batch_.assign(chunks * contact_batch::chunk_size, 0.0);
     batch_j_.resize(batch_cap_);
   }
-  if (spring_ && spring_batch_.size() != batch_cap_ / contact_batch::lanes * contact_batch::spring_chunk_size) {
+  if (spring && spring_batch_.size() != batch_cap_ / contact_batch::lanes * contact_batch::spring_chunk_size) {
     spring_batch_.assign(batch_cap_ / contact_batch::lanes * contact_batch::spring_chunk_size, 0.0);
   }
 }
@@ -419,9 +419,9 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
   PairForceResult res;
   // a source not updated for this sphere set would silently drop pairs
   if (n >= 2 && source.rows() != n) throw std::logic_error("PairForces: pair source not built for this sphere set");
-  spring_ = p.sliding_law == SlidingLaw::spring;
-  pack(s, source.longest_row());
-  if (spring_) {
+  const bool spring = p.sliding_law == SlidingLaw::spring;
+  pack(s, source.longest_row(), spring);
+  if (spring) {
     stretch_next_.clear();
     cursor_ = 0;
   }
@@ -436,9 +436,9 @@ PairForceResult PairForces::compute(SphereStore& s, const ContactParams& p, doub
     force_.assign(n, Acc4{});
   }
   torque_.assign(n, Acc4{});
-  if (spring_) contact_rows<true>(s, p, gap_cutoff, source, rows, res);
+  if (spring) contact_rows<true>(s, p, gap_cutoff, source, rows, res);
   else contact_rows<false>(s, p, gap_cutoff, source, rows, res);
-  if (spring_) stretch_.swap(stretch_next_);
+  if (spring) stretch_.swap(stretch_next_);
   s.force.resize(n);
   s.torque.resize(n);
   for (std::size_t i = 0; i < n; ++i) {

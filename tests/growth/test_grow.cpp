@@ -143,6 +143,33 @@ TEST(Grow, FragmentDrawIsARotatedSnapshotWithItsVelocities) {
   EXPECT_THROW(lib.draw(3, rng), ConfigError);
 }
 
+// The full growth of plan, and its state after k projectiles (none if it never had k).
+struct FullAndStage {
+  GrowthState full;
+  std::optional<GrowthState> stage;
+};
+FullAndStage grow_keeping_stage(const GrowthPlan& plan, const EngineConfig& ec, std::uint32_t k) {
+  FullAndStage r;
+  GrowthCallbacks cb;
+  cb.on_stage = [&](const GrowthState& st) {
+    if (st.projectiles_used == k) r.stage = st;
+  };
+  r.full = grow(plan, ec, CollisionSettings{}, cb);
+  return r;
+}
+
+// A stage written to a file and read back, as the CLI checkpoint does
+// (positions, velocities, spins only; records and projectile count as they were).
+GrowthState through_file(const GrowthState& stage, double density, const growth_test::TempDir& dir) {
+  const std::string path = dir.file("stage.txt");
+  io::write_aggregate(path, stage.aggregate, nlohmann::ordered_json::object());
+  GrowthState from_file;
+  from_file.aggregate = io::read_aggregate_state(path, density);
+  from_file.records = stage.records;
+  from_file.projectiles_used = stage.projectiles_used;
+  return from_file;
+}
+
 // Derivation: every random number of projectile p and of collision k is drawn
 // from streams keyed by (seed, p) and (seed, k, attempt), and the engine is
 // rebuilt from the state at the start of every collision, so continuing the
@@ -151,29 +178,20 @@ TEST(Grow, FragmentDrawIsARotatedSnapshotWithItsVelocities) {
 TEST(Grow, ResumeFromAStageEqualsTheUninterruptedRun) {
   const GrowthPlan plan = monomer_plan(8, 21);
   const std::uint32_t k = 4;
-  std::optional<GrowthState> snapshot;
-  GrowthCallbacks cb;
-  cb.on_stage = [&](const GrowthState& st) {
-    if (st.projectiles_used == k) snapshot = st;
-  };
-  const GrowthState full = grow(plan, EngineConfig{}, CollisionSettings{}, cb);
-  ASSERT_TRUE(snapshot);
-  ASSERT_EQ(snapshot->aggregate.size(), k);
+  const FullAndStage r = grow_keeping_stage(plan, EngineConfig{}, k);
+  const GrowthState& full = r.full;
+  ASSERT_TRUE(r.stage);
+  ASSERT_EQ(r.stage->aggregate.size(), k);
 
-  const GrowthState resumed = grow(plan, EngineConfig{}, CollisionSettings{}, {}, snapshot);
+  const GrowthState resumed = grow(plan, EngineConfig{}, CollisionSettings{}, {}, r.stage);
   EXPECT_TRUE(stores_identical(full.aggregate, resumed.aggregate));
   EXPECT_TRUE(records_identical(full.records, resumed.records));
   EXPECT_EQ(resumed.projectiles_used, plan.C);
 
-  // through a file, as the CLI checkpoint does (positions, velocities, spins only)
+  // through a file, as the CLI checkpoint does
   growth_test::TempDir dir("resume");
-  const std::string path = dir.file("stage.txt");
-  io::write_aggregate(path, snapshot->aggregate, nlohmann::ordered_json::object());
-  GrowthState from_file;
-  from_file.aggregate = io::read_aggregate_state(path, EngineConfig{}.density);
-  from_file.records = snapshot->records;
-  from_file.projectiles_used = k;
-  ASSERT_TRUE(stores_identical(from_file.aggregate, snapshot->aggregate));
+  const GrowthState from_file = through_file(*r.stage, EngineConfig{}.density, dir);
+  ASSERT_TRUE(stores_identical(from_file.aggregate, r.stage->aggregate));
   const GrowthState resumed2 = grow(plan, EngineConfig{}, CollisionSettings{}, {}, from_file);
   EXPECT_TRUE(stores_identical(full.aggregate, resumed2.aggregate));
   EXPECT_TRUE(records_identical(full.records, resumed2.records));
@@ -188,22 +206,11 @@ TEST(Grow, ResumeWithTheSpringSlidingLawEqualsTheUninterruptedRun) {
   const GrowthPlan plan = monomer_plan(6, 23);
   EngineConfig ec;
   ec.contact.sliding_law = SlidingLaw::spring;
-  const std::uint32_t k = 3;
-  std::optional<GrowthState> snapshot;
-  GrowthCallbacks cb;
-  cb.on_stage = [&](const GrowthState& st) {
-    if (st.projectiles_used == k) snapshot = st;
-  };
-  const GrowthState full = grow(plan, ec, CollisionSettings{}, cb);
-  ASSERT_TRUE(snapshot);
+  const FullAndStage r = grow_keeping_stage(plan, ec, 3);
+  const GrowthState& full = r.full;
+  ASSERT_TRUE(r.stage);
   growth_test::TempDir dir("resume_spring");
-  const std::string path = dir.file("stage.txt");
-  io::write_aggregate(path, snapshot->aggregate, nlohmann::ordered_json::object());
-  GrowthState from_file;
-  from_file.aggregate = io::read_aggregate_state(path, ec.density);
-  from_file.records = snapshot->records;
-  from_file.projectiles_used = k;
-  const GrowthState resumed = grow(plan, ec, CollisionSettings{}, {}, from_file);
+  const GrowthState resumed = grow(plan, ec, CollisionSettings{}, {}, through_file(*r.stage, ec.density, dir));
   EXPECT_TRUE(stores_identical(full.aggregate, resumed.aggregate));
   EXPECT_TRUE(records_identical(full.records, resumed.records));
   // and the law is in effect: the kinetic law grows another aggregate from the same seed
