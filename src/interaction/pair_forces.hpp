@@ -55,11 +55,14 @@ struct PairForceResult {
 // additions in the same order as on Vec3, so the sums are the same bit for bit.
 using Acc4 = double __attribute__((vector_size(32)));
 
+// Pair (i, j) as one key, i in the high word: ordered by row, then partner.
+inline std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) { return static_cast<std::uint64_t>(i) << 32 | j; }
+
 // Hash of one contact (i < j); summed (mod 2^64) over contacts it identifies
 // the contact set, so that a contact made and another broken in the same
 // step still change it.
 inline std::uint64_t contact_hash(std::uint32_t i, std::uint32_t j) {
-  std::uint64_t z = (static_cast<std::uint64_t>(i) << 32 | j) + 0x9e3779b97f4a7c15ULL;
+  std::uint64_t z = pair_key(i, j) + 0x9e3779b97f4a7c15ULL;
   z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
   z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
   return z ^ (z >> 31);
@@ -175,7 +178,6 @@ class PairForces {
   std::vector<BlockRow> block_;
   std::vector<Acc4> far_force_;                   // forces of the far pairs at their last refresh
   std::vector<Acc4> force_, torque_;              // the sums, copied to the store at the end
-  static std::uint64_t pair_key(std::uint32_t i, std::uint32_t j) { return static_cast<std::uint64_t>(i) << 32 | j; }
   struct Stretch {
     std::uint64_t key;  // pair_key(i, j)
     Vec3 xi;
