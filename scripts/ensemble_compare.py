@@ -14,6 +14,8 @@ interrupted study resumes; runs go `--jobs` at a time. A variant can instead
 be read from aggregates grown elsewhere (`--a-files` / `--b-files`, a path
 pattern with {seed}, e.g. the fixed-duration aggregates of
 bench/settle_study, or the runs of an earlier comparison); those must exist.
+Several patterns pool ensembles: for each seed the first pattern whose file
+exists is read (e.g. seeds 1-30 from one study, 31-60 from its extension).
 
 Example:
   scripts/ensemble_compare.py --N 10 --seeds 30 --jobs 2 \\
@@ -53,11 +55,12 @@ def ks_2samp(a, b):
     return d, min(max(p, 0.0), 1.0)
 
 
-def run_one(binary, out_dir, variant, overrides, n, m, seed, pattern=None):
-    if pattern:
-        path = pattern.format(seed=seed)
-        if not os.path.exists(path + ".json"):
-            sys.exit(f"ensemble_compare: {path}.json (variant {variant}, seed {seed}) does not exist")
+def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None):
+    if patterns:
+        tried = [pat.format(seed=seed) for pat in patterns]
+        path = next((t for t in tried if os.path.exists(t + ".json")), None)
+        if path is None:
+            sys.exit(f"ensemble_compare: no {' or '.join(t + '.json' for t in tried)} (variant {variant}, seed {seed})")
         with open(path + ".json") as f:
             j = json.load(f)
         if not j.get("complete") or j.get("N") != n or j.get("M") != m:
@@ -91,8 +94,9 @@ def main():
     ap.add_argument("--first-seed", type=int, default=1)
     ap.add_argument("--a", nargs="*", default=[], help="overrides of variant A (key=value)")
     ap.add_argument("--b", nargs="*", default=[], help="overrides of variant B (key=value)")
-    ap.add_argument("--a-files", help="read variant A from these files (pattern with {seed}) instead of growing it")
-    ap.add_argument("--b-files", help="read variant B from these files (pattern with {seed}) instead of growing it")
+    ap.add_argument("--a-files", nargs="+", help="read variant A from these files (patterns with {seed}; for each "
+                    "seed the first that exists) instead of growing it")
+    ap.add_argument("--b-files", nargs="+", help="read variant B from these files (as --a-files)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True, help="directory for the runs and the report (report.md)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
@@ -112,8 +116,8 @@ def main():
         cost[v][0] += wall
         cost[v][1] += steps
     lines = [f"# Ensemble comparison, N = {args.N}, M = {args.M}, {args.seeds} seeds (from {args.first_seed})", "",
-             f"A: `{args.a_files or ' '.join(args.a) or '(defaults)'}`  ",
-             f"B: `{args.b_files or ' '.join(args.b) or '(defaults)'}`", "",
+             f"A: `{' '.join(args.a_files or args.a) or '(defaults)'}`  ",
+             f"B: `{' '.join(args.b_files or args.b) or '(defaults)'}`", "",
              f"Command: `{shlex.join(sys.argv)}`", "",
              "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | KS D | KS p |", "|---|---|---|---|---|---|"]
     a, b = np.array(data["A"]), np.array(data["B"])
