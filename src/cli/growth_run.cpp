@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/version.hpp"
@@ -27,8 +28,14 @@ Projectile stage_of(const SphereStore& s) {
 // CPU time of this process since c0 [s] (growth is single-threaded: one core's time).
 double cpu_seconds(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
 
+// CPU time of the whole run: that of the runs before a resume plus this one's.
+std::optional<double> cpu_total(std::optional<double> before, std::clock_t c0) {
+  if (!before) return std::nullopt;
+  return *before + cpu_seconds(c0);
+}
+
 nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOptions& opt, const GrowthState& st,
-                                double wall, double cpu, bool complete) {
+                                double wall, std::optional<double> cpu, bool complete) {
   nlohmann::ordered_json j;
   j["program"] = "dustagg";
   j["version"] = version;
@@ -41,7 +48,7 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
   j["weld"] = g.plan.weld;
   j["projectiles_used"] = st.projectiles_used;
   j["wall_time_s"] = wall;
-  j["cpu_time_s"] = cpu;
+  j["cpu_time_s"] = cpu ? nlohmann::ordered_json(*cpu) : nlohmann::ordered_json(nullptr);  // null: not known
   j["config"] = opt.config;
   auto recs = nlohmann::ordered_json::array();
   for (const auto& r : st.records) recs.push_back(io::to_json(r));
@@ -53,7 +60,7 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
 struct Checkpoint {
   GrowthState state;
   double wall = 0.0;  // wall time of the runs that made it [s]
-  double cpu = 0.0;   // their CPU time [s]
+  std::optional<double> cpu;  // their CPU time [s]; unknown for checkpoints of builds that did not record it
 };
 
 std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
@@ -67,7 +74,7 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
   Checkpoint cp;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);
-  cp.cpu = j.value("cpu_time_s", 0.0);
+  if (j.contains("cpu_time_s") && j["cpu_time_s"].is_number()) cp.cpu = j["cpu_time_s"].get<double>();
   st.aggregate = io::read_aggregate_state(partial, density);
   st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
   for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
@@ -96,7 +103,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (library) plan.library = &*library;
 
   std::optional<GrowthState> resume;
-  double wall_before = 0.0, cpu_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
+  double wall_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
+  std::optional<double> cpu_before = 0.0;  // unknown (and so the total) if the checkpoint did not record it
   if (opt.resume) {
     if (std::optional<Checkpoint> cp = load_checkpoint(partial, opt, g.engine.density)) {
       resume = std::move(cp->state);
@@ -117,7 +125,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
     if (st.projectiles_used < plan.C)
       io::write_aggregate(partial, st.aggregate,
-                          metadata(g, opt, st, wall_before + wall, cpu_before + cpu_seconds(c0), false));
+                          metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false));
     if (opt.quiet || st.records.empty()) return;
     const CollisionRecord& r = st.records.back();
     // cost of a collision ~ spheres in it: projectiles p < P weigh sum p (in M units)
@@ -136,7 +144,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
   io::write_aggregate(g.output, res.state.aggregate,
-                      metadata(g, opt, res.state, wall_before + res.wall_seconds, cpu_before + cpu_seconds(c0), true));
+                      metadata(g, opt, res.state, wall_before + res.wall_seconds, cpu_total(cpu_before, c0), true));
   if (g.snapshots && keep_stages)
     io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
   std::filesystem::remove(partial);

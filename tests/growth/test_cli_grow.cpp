@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -164,13 +165,13 @@ TEST(CliGrow, AggregateFileRoundTripsBitForBit) {
 
 // Writes PATH.partial as the CLI does after stage k (metadata, then state).
 void write_checkpoint(const std::string& out, const GrowthState& st, const nlohmann::json& config,
-                      double wall_time_s = 0.0, double cpu_time_s = 0.0) {
+                      double wall_time_s = 0.0, std::optional<double> cpu_time_s = 0.0) {
   nlohmann::ordered_json meta;
   meta["program"] = "dustagg";
   meta["complete"] = false;
   meta["projectiles_used"] = st.projectiles_used;
   meta["wall_time_s"] = wall_time_s;
-  meta["cpu_time_s"] = cpu_time_s;
+  if (cpu_time_s) meta["cpu_time_s"] = *cpu_time_s;  // absent: a build that did not record it
   meta["config"] = config;
   auto recs = nlohmann::ordered_json::array();
   for (const auto& r : st.records) recs.push_back(io::to_json(r));
@@ -215,6 +216,15 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   EXPECT_GT(cpu, 700.0);
   EXPECT_LT(cpu, 700.0 + 600.0);
   EXPECT_FALSE(fs::exists(out + ".partial")) << "checkpoint left behind";
+
+  // a checkpoint without cpu_time_s: the total is not known, so it is null,
+  // not the resumed run's share alone
+  write_checkpoint(out, st, config, 1000.0, std::nullopt);
+  r = run_dustagg("grow --N 6 --seed 11 --resume --quiet --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), reference);
+  EXPECT_TRUE(read_json(out + ".json")["cpu_time_s"].is_null()) << read_json(out + ".json")["cpu_time_s"];
+  EXPECT_GT(read_json(out + ".json")["wall_time_s"].get<double>(), 1000.0);
 
   // a checkpoint made with another configuration is refused, naming --resume
   write_checkpoint(out, st, config);
