@@ -11,6 +11,7 @@
 #include "core/version.hpp"
 #include "io/aggregate_file.hpp"
 #include "io/growth_records.hpp"
+#include "io/json_util.hpp"
 #include "io/library_file.hpp"
 
 namespace dustagg::cli {
@@ -68,9 +69,10 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
   if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
   std::ifstream in(partial + ".json");
   const nlohmann::json j = nlohmann::json::parse(in);
-  if (nlohmann::json(opt.config) != j.at("config"))
+  if (const auto d = first_difference(nlohmann::json(opt.config), j.at("config")))
     throw ConfigError("--resume", "\"" + partial + "\"",
-                      "the checkpoint was made with a different configuration; remove it or run without --resume");
+                      "the checkpoint was made with a different configuration (" + d->path + " is " + d->a +
+                          " here, " + d->b + " in the checkpoint); remove it or run without --resume");
   Checkpoint cp;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);

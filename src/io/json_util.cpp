@@ -23,4 +23,24 @@ nlohmann::ordered_json to_json(const toml::table& t) {
   return obj;
 }
 
+namespace {
+std::optional<JsonDifference> difference_at(const nlohmann::json& a, const nlohmann::json& b, const std::string& path) {
+  if (a == b) return std::nullopt;
+  const auto child = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
+  if (a.is_object() && b.is_object()) {
+    for (const auto& [k, v] : a.items()) {
+      if (!b.contains(k)) return JsonDifference{child(k), v.dump(), "absent"};
+      if (auto d = difference_at(v, b.at(k), child(k))) return d;
+    }
+    for (const auto& [k, v] : b.items())
+      if (!a.contains(k)) return JsonDifference{child(k), "absent", v.dump()};
+  }
+  return JsonDifference{path, a.dump(), b.dump()};
+}
+}  // namespace
+
+std::optional<JsonDifference> first_difference(const nlohmann::json& a, const nlohmann::json& b) {
+  return difference_at(a, b, "");
+}
+
 }  // namespace dustagg

@@ -231,6 +231,7 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   r = run_dustagg("grow --N 6 --seed 12 --resume --quiet --out " + out);
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("--resume"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("growth.seed is 12 here, 11 in the checkpoint"), std::string::npos) << r.out;
 }
 
 // The stage of the checkpoint OUT.partial (+ .json) of a monomer run, or 0 if
