@@ -170,44 +170,82 @@ TEST(WeldGrowth, WeldedAndBoundCopiesEndCloseAtLowSpeed) {
   EXPECT_LT(place, 5e-3 * r0);
 }
 
-// The default time-step factor is converged for a collision like the one
-// above (a BOUND fragment of 5, at rest, hit at ~1.5 cm/s): halving c leaves
-// its outcome unchanged to 5e-3 r0 (same measures as above). The case is a
-// sensitive one, which is why it is here: c = 0.0025 ... 0.015 all give the
-// same result, which is also the welded copy's, while with c >= 0.0175 the
-// fragment restructures (its spheres end ~0.8 r0 from that result). So a
-// default raised to 0.03 fails here (measured: 0.8 r0). Collisions of bound
-// fragments are often this sensitive to any small change (timestep_study:
-// c/2 against c changes ~7% of them by more than 0.1 r0), so whether a
-// larger c is acceptable is an ensemble question (results/validation/README.md);
-// this test makes sure a change of the default does not go unnoticed.
-TEST(WeldGrowth, LowSpeedBoundCollisionIsConvergedInTheTimeStepAtTheDefault) {
-  // the fragment of the scan: the same library grown with c = 0.03 (a fixed
-  // initial condition; with the default-grown fragment the outcome happens
-  // not to be sensitive)
-  EngineConfig lib_engine;
-  lib_engine.c = 0.03;
-  static const FragmentLibrary lib = make_library(1, 5, 1000, GrowthMode::collisions, lib_engine);
-  Projectile frag = lib.aggregates[0].stages[4];
-  for (auto& v : frag.vel) v = {};
-  for (auto& w : frag.omega) w = {};
-  const double r0 = 1e-5;
+// A sensitive collision: a BOUND fragment of 5 at rest (stage 5 of a library
+// aggregate grown with c = 0.03 and the energy criterion alone, near_gap = 0:
+// a fixed initial condition; other fragments happen not to be sensitive) hit
+// by a monomer at ~1.5 cm/s (seed 21), as in the test above. Under the
+// paper's kinetic sliding law c = 0.0025 ... 0.015 all give the same result,
+// which is also the welded copy's, while c = 0.0175, 0.02, 0.03 and 0.04 make
+// the fragment restructure (its spheres end 0.81-1.49 r0 from that result;
+// 0.06 happens not to; results/validation/README.md, study c): the kinetic law chatters about
+// v_t = 0 by a step of order mu_s F_el dt / m, and this collision amplifies
+// that. The spring law (a static branch) gives the welded copy's result at
+// every c from 0.005 to 0.06 (measured 1.9e-4 to 2.1e-4 r0 from it).
+SphereStore sensitive_collision(SlidingLaw law, double c, bool weld) {
+  static const Projectile frag = [] {
+    EngineConfig lib_engine;
+    lib_engine.c = 0.03;
+    CollisionSettings lib_coll;
+    lib_coll.near_gap = 0.0;
+    const FragmentLibrary lib = make_library(1, 5, 1000, GrowthMode::collisions, lib_engine, lib_coll);
+    Projectile p = lib.aggregates[0].stages[4];
+    for (auto& v : p.vel) v = {};
+    for (auto& w : p.omega) w = {};
+    return p;
+  }();
   CollisionSettings cs;
   cs.temperature = std::numbers::pi * frag.mass(2.25) / (8.0 * constants::k_boltzmann);  // mean speed 1 cm/s
-  SphereStore results[2];
-  for (const int half : {0, 1}) {
-    EngineConfig e;
-    if (half) e.c *= 0.5;
-    results[half].add({}, r0, 2.25);
-    collide(results[half], frag, e, cs, 21, 1, {}, false);
-    ASSERT_EQ(results[half].size(), 6u);
-  }
-  const double shape = non_rigid_displacement(results[0].pos, results[1].pos);
-  const double place = std::abs(monomer_to_fragment(results[0]) - monomer_to_fragment(results[1]));
-  std::printf("c = %g vs c/2: max non-rigid displacement %.3g r0, monomer place %.3g r0\n", EngineConfig{}.c,
-              shape / r0, place / r0);
+  EngineConfig e;
+  e.c = c;
+  e.contact.sliding_law = law;
+  SphereStore t;
+  t.add({}, 1e-5, 2.25);
+  collide(t, frag, e, cs, 21, 1, {}, weld);
+  EXPECT_EQ(t.size(), 6u);
+  return t;
+}
+
+// The default time-step factor is converged for the sensitive collision:
+// halving c leaves its outcome unchanged to 5e-3 r0 (same measures as
+// above). So a default raised to 0.03 fails here (measured: 1.49 r0 against
+// c/2). Collisions of bound fragments are often this sensitive to any small
+// change (timestep_study: c/2 against c changes ~7% of them by more than 0.1
+// r0), so whether a larger c is acceptable is an ensemble question
+// (results/validation/README.md); this test makes sure a change of the
+// default does not go unnoticed.
+TEST(WeldGrowth, LowSpeedBoundCollisionIsConvergedInTheTimeStepAtTheDefault) {
+  const double r0 = 1e-5, c = EngineConfig{}.c;
+  const SphereStore at_c = sensitive_collision(SlidingLaw::kinetic, c, false);
+  const SphereStore at_half = sensitive_collision(SlidingLaw::kinetic, 0.5 * c, false);
+  const double shape = non_rigid_displacement(at_c.pos, at_half.pos);
+  const double place = std::abs(monomer_to_fragment(at_c) - monomer_to_fragment(at_half));
+  std::printf("c = %g vs c/2: max non-rigid displacement %.3g r0, monomer place %.3g r0\n", c, shape / r0,
+              place / r0);
   EXPECT_LT(shape, 5e-3 * r0);
   EXPECT_LT(place, 5e-3 * r0);
+}
+
+// The case is sensitive (so the test above can fail): under the kinetic law
+// c = 0.03 restructures the fragment, ending it >= 0.5 r0 from the welded
+// copy's result; and the spring law does not: at c = 0.01, 0.03 and 0.06 the
+// bound fragment ends within 5e-3 r0 of its welded copy (measured 2e-4 r0),
+// so for this collision the spring law's outcome does not depend on c.
+TEST(WeldGrowth, SensitiveBoundCollisionDependsOnCUnderTheKineticLawOnly) {
+  const double r0 = 1e-5;
+  for (const SlidingLaw law : {SlidingLaw::kinetic, SlidingLaw::spring}) {
+    const SphereStore welded = sensitive_collision(law, 0.01, true);
+    for (const double c : {0.01, 0.03, 0.06}) {
+      if (law == SlidingLaw::kinetic && c != 0.03) continue;
+      const SphereStore bound = sensitive_collision(law, c, false);
+      const double shape = non_rigid_displacement(bound.pos, welded.pos);
+      std::printf("%s law, c = %g: bound vs welded %.3g r0\n", law == SlidingLaw::kinetic ? "kinetic" : "spring", c,
+                  shape / r0);
+      if (law == SlidingLaw::kinetic)
+        EXPECT_GT(shape, 0.5 * r0) << "the case is no longer sensitive: the test above cannot fail";
+      else
+        EXPECT_LT(shape, 5e-3 * r0) << "spring law, c = " << c;
+    }
+  }
 }
 
 // Derivation: sequential sticking has no dynamics, so welding only labels
