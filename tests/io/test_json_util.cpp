@@ -2,12 +2,23 @@
 // first differ (what `grow --resume` names when a checkpoint does not match).
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "io/json_util.hpp"
 
 namespace dustagg {
 namespace {
 
 const nlohmann::json base = nlohmann::json::parse(R"({"growth": {"N": 10, "seed": 1}, "engine": {"c": 0.01}})");
+
+void expect_difference(const nlohmann::json& a, const nlohmann::json& b, const std::string& path,
+                       const std::string& va, const std::string& vb) {
+  const auto d = first_difference(a, b);
+  ASSERT_TRUE(d.has_value()) << a << " vs " << b;
+  EXPECT_EQ(d->path, path);
+  EXPECT_EQ(d->a, va);
+  EXPECT_EQ(d->b, vb);
+}
 
 TEST(FirstDifference, EqualValuesHaveNone) {
   EXPECT_FALSE(first_difference(base, base).has_value());
@@ -17,46 +28,24 @@ TEST(FirstDifference, EqualValuesHaveNone) {
 TEST(FirstDifference, NamesTheNestedKeyAndBothValues) {
   nlohmann::json b = base;
   b["growth"]["seed"] = 2;
-  const auto d = first_difference(base, b);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->path, "growth.seed");
-  EXPECT_EQ(d->a, "1");
-  EXPECT_EQ(d->b, "2");
+  expect_difference(base, b, "growth.seed", "1", "2");
 }
 
 TEST(FirstDifference, AMissingKeyIsAbsentOnEitherSide) {
   nlohmann::json b = base;
-  b["contact"]["sliding_law"] = "kinetic";  // a key that the first side lacks
-  auto d = first_difference(base, b);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->path, "contact");
-  EXPECT_EQ(d->a, "absent");
-  EXPECT_EQ(d->b, R"({"sliding_law":"kinetic"})");
-  d = first_difference(b, base);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->path, "contact");
-  EXPECT_EQ(d->b, "absent");
+  b["contact"]["sliding_law"] = "kinetic";  // a table that the first side lacks
+  expect_difference(base, b, "contact", "absent", R"({"sliding_law":"kinetic"})");
+  expect_difference(b, base, "contact", R"({"sliding_law":"kinetic"})", "absent");
   b = base;
-  b["engine"].erase("c");
-  d = first_difference(base, b);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->path, "engine.c");
-  EXPECT_EQ(d->a, "0.01");
-  EXPECT_EQ(d->b, "absent");
+  b["engine"].erase("c");  // a key within a table
+  expect_difference(base, b, "engine.c", "0.01", "absent");
 }
 
 TEST(FirstDifference, ValuesOfDifferentKindsOrAtTheTop) {
   nlohmann::json b = base;
   b["engine"]["c"] = "0.01";  // a string, not the number
-  auto d = first_difference(base, b);
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->path, "engine.c");
-  EXPECT_EQ(d->b, R"("0.01")");
-  d = first_difference(nlohmann::json(1), nlohmann::json(2));
-  ASSERT_TRUE(d.has_value());
-  EXPECT_EQ(d->path, "");
-  EXPECT_EQ(d->a, "1");
-  EXPECT_EQ(d->b, "2");
+  expect_difference(base, b, "engine.c", "0.01", R"("0.01")");
+  expect_difference(nlohmann::json(1), nlohmann::json(2), "", "1", "2");
 }
 
 }  // namespace
