@@ -177,9 +177,9 @@ TEST(WeldGrowth, WeldedAndBoundCopiesEndCloseAtLowSpeed) {
 // paper's kinetic sliding law c = 0.0025 ... 0.015 all give the same result,
 // which is also the welded copy's, while c = 0.0175, 0.02, 0.03 and 0.04 make
 // the fragment restructure (its spheres end 0.81-1.49 r0 from that result;
-// 0.06 happens not to; results/validation/README.md, study c): the kinetic law chatters about
-// v_t = 0 by a step of order mu_s F_el dt / m, and this collision amplifies
-// that. The spring law (a static branch) gives the welded copy's result at
+// 0.06 happens not to; results/validation/README.md, study c): the kinetic
+// law chatters about v_t = 0 by a step of order mu_s F_el dt / m, and this
+// collision amplifies that. The spring law (a static branch) gives the welded copy's result at
 // every c from 0.005 to 0.06 (measured 1.9e-4 to 2.1e-4 r0 from it).
 SphereStore sensitive_collision(SlidingLaw law, double c, bool weld) {
   static const Projectile frag = [] {
@@ -232,20 +232,18 @@ TEST(WeldGrowth, LowSpeedBoundCollisionIsConvergedInTheTimeStepAtTheDefault) {
 // so for this collision the spring law's outcome does not depend on c.
 TEST(WeldGrowth, SensitiveBoundCollisionDependsOnCUnderTheKineticLawOnly) {
   const double r0 = 1e-5;
-  for (const SlidingLaw law : {SlidingLaw::kinetic, SlidingLaw::spring}) {
-    const SphereStore welded = sensitive_collision(law, 0.01, true);
-    for (const double c : {0.01, 0.03, 0.06}) {
-      if (law == SlidingLaw::kinetic && c != 0.03) continue;
-      const SphereStore bound = sensitive_collision(law, c, false);
-      const double shape = non_rigid_displacement(bound.pos, welded.pos);
-      std::printf("%s law, c = %g: bound vs welded %.3g r0\n", law == SlidingLaw::kinetic ? "kinetic" : "spring", c,
-                  shape / r0);
-      if (law == SlidingLaw::kinetic)
-        EXPECT_GT(shape, 0.5 * r0) << "the case is no longer sensitive: the test above cannot fail";
-      else
-        EXPECT_LT(shape, 5e-3 * r0) << "spring law, c = " << c;
-    }
-  }
+  const auto bound_vs_welded = [&](SlidingLaw law, double c, const SphereStore& welded) {
+    const double shape = non_rigid_displacement(sensitive_collision(law, c, false).pos, welded.pos);
+    std::printf("%s law, c = %g: bound vs welded %.3g r0\n", law == SlidingLaw::kinetic ? "kinetic" : "spring", c,
+                shape / r0);
+    return shape;
+  };
+  const SphereStore kinetic_welded = sensitive_collision(SlidingLaw::kinetic, 0.01, true);
+  EXPECT_GT(bound_vs_welded(SlidingLaw::kinetic, 0.03, kinetic_welded), 0.5 * r0)
+      << "the case is no longer sensitive: the test above cannot fail";
+  const SphereStore spring_welded = sensitive_collision(SlidingLaw::spring, 0.01, true);
+  for (const double c : {0.01, 0.03, 0.06})
+    EXPECT_LT(bound_vs_welded(SlidingLaw::spring, c, spring_welded), 5e-3 * r0) << "spring law, c = " << c;
 }
 
 // Derivation: sequential sticking has no dynamics, so welding only labels
