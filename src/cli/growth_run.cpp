@@ -76,7 +76,7 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
   Checkpoint cp;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);
-  if (j.contains("cpu_time_s") && j["cpu_time_s"].is_number()) cp.cpu = j["cpu_time_s"].get<double>();
+  if (const auto cpu = j.find("cpu_time_s"); cpu != j.end() && cpu->is_number()) cp.cpu = cpu->get<double>();
   st.aggregate = io::read_aggregate_state(partial, density);
   st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
   for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
