@@ -7,6 +7,10 @@ configuration (each variant: a list of `key=value` overrides for
 metrics (P_abc, P_KBM, A, S, coordination) between A and B: mean and standard
 error of each, their difference in units of the combined standard error, and
 the two-sample Kolmogorov-Smirnov statistic with its asymptotic p-value.
+Both ensembles use the same seeds, and a seed fixes a growth's first random
+draws, so the report also gives the difference paired by seed (mean of the
+per-seed differences over its standard error) and the correlation r of A
+and B across seeds: where r > 0 the paired test is the more sensitive.
 
 Used for the validation studies of the settle criterion (settle vs fixed
 duration) and of the time-step factor c. Finished runs are kept, so an
@@ -119,14 +123,20 @@ def main():
              f"A: `{' '.join(args.a_files or args.a) or '(defaults)'}`  ",
              f"B: `{' '.join(args.b_files or args.b) or '(defaults)'}`", "",
              f"Command: `{shlex.join(sys.argv)}`", "",
-             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | KS D | KS p |", "|---|---|---|---|---|---|"]
+             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | paired by seed | r | KS D | KS p |",
+             "|---|---|---|---|---|---|---|---|"]
     a, b = np.array(data["A"]), np.array(data["B"])
     for k, name in enumerate(METRICS):
         xa, xb = a[:, k], b[:, k]
         ea, eb = xa.std(ddof=1) / math.sqrt(len(xa)), xb.std(ddof=1) / math.sqrt(len(xb))
         z = (xa.mean() - xb.mean()) / math.hypot(ea, eb) if math.hypot(ea, eb) > 0 else 0.0
+        diff = xa - xb
+        ed = diff.std(ddof=1) / math.sqrt(len(diff))
+        zp = diff.mean() / ed if ed > 0 else 0.0
+        r = float(np.corrcoef(xa, xb)[0, 1]) if xa.std() > 0 and xb.std() > 0 else 0.0
         d, p = ks_2samp(xa, xb)
-        lines.append(f"| {name} | {xa.mean():.4f} +- {ea:.4f} | {xb.mean():.4f} +- {eb:.4f} | {z:+.2f} | {d:.3f} | {p:.3f} |")
+        lines.append(f"| {name} | {xa.mean():.4f} +- {ea:.4f} | {xb.mean():.4f} +- {eb:.4f} | {z:+.2f} | {zp:+.2f} | "
+                     f"{r:+.2f} | {d:.3f} | {p:.3f} |")
     lines += ["", f"Cost: A {cost['A'][1] / args.seeds:.3g} steps and {cost['A'][0] / args.seeds:.1f} s per aggregate; "
                   f"B {cost['B'][1] / args.seeds:.3g} steps and {cost['B'][0] / args.seeds:.1f} s per aggregate "
                   + ("(wall, as recorded in the files)." if args.a_files and args.b_files
