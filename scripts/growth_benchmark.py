@@ -65,7 +65,8 @@ def main():
         wall = j["wall_time_s"]
         cpu = j.get("cpu_time_s")  # absent in files of builds before it was recorded
         cpu_s = f"{cpu:.0f}" if cpu is not None else "-"
-        n = j["N"]
+        # a checkpoint (.txt.partial) holds the size reached so far, not the target
+        n = j["N"] if j.get("complete") else f'{j["projectiles_used"] * j["M"]} of {j["N"]} (checkpoint)'
         rows.append(f"| {n} | {wall:.0f} | {wall / 60:.1f} | {cpu_s} | {len(cs)} | {total:.3g} | {total / len(cs):.3g} | "
                     f"{median:.3g} | {unsettled} | {psteps / (cpu or wall):.3g} |")
     print(f"Command: `{shlex.join(sys.argv)}`\n")
