@@ -3,8 +3,10 @@
 monomers (defaults: 1000 K, lognormal radii), one run per size, one core each.
 
 Grows `dustagg grow --N n --seed S` for each n of `--sizes` into `--out`
-(finished runs are kept and reused, so an interrupted benchmark resumes) and
-prints a Markdown table: wall time, CPU time (one core's cost; also right on a
+(finished runs are kept and reused, so an interrupted benchmark resumes; a
+larger size goes on from the largest finished smaller one of the same seed
+with `dustagg grow --extend`, which gives the same aggregate as a growth from
+scratch, and its times are those of the whole growth) and prints a Markdown table: wall time, CPU time (one core's cost; also right on a
 shared machine), collisions, total steps, mean and median steps per
 collision, collisions that ran to max_time, mean particle-steps per second
 (sum over collisions of N x steps / CPU time, or / wall time for files that
@@ -25,6 +27,25 @@ import subprocess
 import sys
 
 
+def largest_finished_below(out, n, seed):
+    """The finished growth N{m}_seed{seed}.txt in out with the largest m < n, or None."""
+    best = None
+    for name in os.listdir(out):
+        stem = name[:-len(".txt.json")] if name.endswith(".txt.json") else ""
+        if not stem.startswith("N") or not stem.endswith(f"_seed{seed}"):
+            continue
+        try:
+            m = int(stem[1:-len(f"_seed{seed}")])
+        except ValueError:
+            continue
+        path = os.path.join(out, stem + ".txt")
+        with open(path + ".json") as f:
+            complete = bool(json.load(f).get("complete"))
+        if complete and m < n and os.path.exists(path) and (best is None or m > best[0]):
+            best = (m, path)
+    return best[1] if best else None
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", type=int, nargs="+", default=[30, 100, 300])
@@ -32,6 +53,8 @@ def main():
     ap.add_argument("--set", nargs="*", default=[], help="overrides (key=value) for dustagg grow --set")
     ap.add_argument("--out", help="directory for the grown aggregates")
     ap.add_argument("--files", nargs="*", default=[], help="summarise these grown aggregates instead (.txt; reads .txt.json)")
+    ap.add_argument("--from-scratch", action="store_true",
+                    help="grow every size from the first monomer, not by extending a smaller finished one")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
     args = ap.parse_args()
     if not args.files and not args.out:
@@ -51,6 +74,10 @@ def main():
             cmd = [args.binary, "grow", "--N", str(n), "--seed", str(args.seed), "--out", path, "--resume"]
             for o in args.set:
                 cmd += ["--set", o]
+            smaller = None if args.from_scratch else largest_finished_below(args.out, n, args.seed)
+            if smaller:
+                print(f"growth_benchmark: N = {n} goes on from {smaller} (--extend)", file=sys.stderr)
+                cmd += ["--extend", smaller]
             subprocess.run(cmd, check=True)
     for path in paths:
         with open(path + ".json") as f:

@@ -15,7 +15,7 @@ namespace {
 struct GrowArgs {
   std::string config_file;
   std::vector<std::string> sets;
-  std::string n, m, c, t, seed, mode, library, out;
+  std::string n, m, c, t, seed, mode, library, out, extend;
   bool resume = false, quiet = false;
 };
 
@@ -39,6 +39,7 @@ void run(const GrowArgs& a) {
   opt.label = "[grow seed " + std::to_string(g.plan.seed) + "]";
   opt.quiet = a.quiet;
   opt.resume = a.resume;
+  opt.extend = a.extend;
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
   if (!a.quiet)
@@ -62,6 +63,9 @@ void add_grow_command(CLI::App& app) {
   sub->add_option("--out", a->out, "output file (output.path)");
   sub->add_option("--set", a->sets, "override any key, e.g. --set collision.duration=fixed");
   sub->add_flag("--resume", a->resume, "continue from OUT.partial if a previous run was interrupted");
+  sub->add_option("--extend", a->extend,
+                  "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
+                  "only growth.N, growth.C and output.path may differ from its configuration");
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

@@ -64,30 +64,60 @@ struct Checkpoint {
   std::optional<double> cpu;  // their CPU time [s]; unknown for checkpoints of builds that did not record it
 };
 
-std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
-  namespace fs = std::filesystem;
-  if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
-  std::ifstream in(partial + ".json");
+// A grown state and its sidecar (a checkpoint, or with `extension` a grown
+// aggregate of a smaller N); `key` is the option the errors name.
+Checkpoint load_state(const std::string& path, const std::string& key, const GrowthRunOptions& opt, double density,
+                      bool extension) {
+  std::ifstream in(path + ".json");
+  if (!in) throw ConfigError(key, "\"" + path + ".json\"", "cannot read the sidecar of " + path);
   const nlohmann::json j = nlohmann::json::parse(in);
-  if (const auto d = first_difference(nlohmann::json(opt.config), j.at("config")))
-    throw ConfigError("--resume", "\"" + partial + "\"",
-                      "the checkpoint was made with a different configuration (" + d->path + " is " + d->a +
-                          " here, " + d->b + " in the checkpoint); remove it or run without --resume");
+  nlohmann::json here = opt.config, there = j.at("config");
+  if (extension)  // the target and the output may differ; nothing random depends on them
+    for (nlohmann::json* c : {&here, &there}) {
+      (*c)["growth"].erase("N");
+      (*c)["growth"].erase("C");
+      (*c)["output"].erase("path");
+    }
+  const std::string what = extension ? "the growth in it" : "the checkpoint";
+  if (const auto d = first_difference(here, there))
+    throw ConfigError(key, "\"" + path + "\"",
+                      what + " was made with a different configuration (" + d->path + " is " + d->a + " here, " +
+                          d->b + (extension ? " in it); " : " in the checkpoint); ") +
+                          (extension ? "only growth.N, growth.C and output.path may differ"
+                                     : "remove it or run without --resume"));
   Checkpoint cp;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);
   if (const auto cpu = j.find("cpu_time_s"); cpu != j.end() && cpu->is_number()) cp.cpu = cpu->get<double>();
-  st.aggregate = io::read_aggregate_state(partial, density);
+  st.aggregate = io::read_aggregate_state(path, density);
   st.projectiles_used = j.at("projectiles_used").get<std::uint32_t>();
   for (const auto& r : j.at("collisions")) st.records.push_back(io::collision_record_from_json(r));
   // state and metadata must be of the same stage (a crash between their two
   // atomic writes leaves them apart)
   const auto m = j.at("config").at("growth").at("M").get<std::size_t>();
   if (st.aggregate.size() != st.projectiles_used * m || st.records.size() + 1 != st.projectiles_used)
-    throw ConfigError("--resume", "\"" + partial + "\"",
-                      "the checkpoint's state (" + std::to_string(st.aggregate.size()) +
-                          " spheres) and metadata (" + std::to_string(st.projectiles_used) +
+    throw ConfigError(key, "\"" + path + "\"",
+                      "its state (" + std::to_string(st.aggregate.size()) + " spheres) and metadata (" +
+                          std::to_string(st.projectiles_used) +
                           " projectiles) disagree: it was torn by a crash; remove it and start again");
+  return cp;
+}
+
+std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
+  return load_state(partial, "--resume", opt, density, false);
+}
+
+// The growth to continue with --extend: it must exist and be smaller than the plan.
+Checkpoint load_extension(const std::string& path, const GrowthRunOptions& opt, const GrowthPlan& plan,
+                          double density) {
+  if (!std::filesystem::exists(path)) throw ConfigError("--extend", "\"" + path + "\"", "no such file");
+  Checkpoint cp = load_state(path, "--extend", opt, density, true);
+  if (cp.state.projectiles_used >= plan.C)
+    throw ConfigError("--extend", "\"" + path + "\"",
+                      "it has " + std::to_string(cp.state.aggregate.size()) + " spheres already; growth.N = " +
+                          std::to_string(plan.N) + " must be larger to continue it");
   return cp;
 }
 
@@ -107,17 +137,24 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   std::optional<GrowthState> resume;
   double wall_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
   std::optional<double> cpu_before = 0.0;  // unknown (and so the total) if the checkpoint did not record it
-  if (opt.resume) {
-    if (std::optional<Checkpoint> cp = load_checkpoint(partial, opt, g.engine.density)) {
-      resume = std::move(cp->state);
-      wall_before = cp->wall;
-      cpu_before = cp->cpu;
-    }
-    if (resume && keep_stages)
-      throw ConfigError("--resume", "\"" + partial + "\"", "cannot resume a run that keeps every stage; start it again");
-    if (resume && !opt.quiet)
-      std::fprintf(stderr, "%s resuming from %s after %u of %u projectiles (%.1f s of wall time before)\n",
-                   opt.label.c_str(), partial.c_str(), resume->projectiles_used, plan.C, wall_before);
+  std::optional<Checkpoint> cp;
+  std::string from = partial, key = "--resume";
+  if (opt.resume) cp = load_checkpoint(partial, opt, g.engine.density);
+  if (!cp && !opt.extend.empty()) {
+    cp = load_extension(opt.extend, opt, plan, g.engine.density);
+    from = opt.extend;
+    key = "--extend";
+  }
+  if (cp) {
+    if (keep_stages)
+      throw ConfigError(key, "\"" + from + "\"", "cannot continue a run that keeps every stage; start it again");
+    resume = std::move(cp->state);
+    wall_before = cp->wall;
+    cpu_before = cp->cpu;
+    if (!opt.quiet)
+      std::fprintf(stderr, "%s %s from %s after %u of %u projectiles (%.1f s of wall time before)\n",
+                   opt.label.c_str(), key == "--resume" ? "resuming" : "extending", from.c_str(),
+                   resume->projectiles_used, plan.C, wall_before);
   }
 
   const double first_projectile = resume ? resume->projectiles_used : 1.0;  // ETA: from this run's own pace

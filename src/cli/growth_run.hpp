@@ -1,6 +1,7 @@
 #pragma once
 // Running one growth for the CLI: progress lines on stderr, a checkpoint after
-// every stage (PATH.partial + .json, atomic), resume from it, and the final
+// every stage (PATH.partial + .json, atomic), resume from it, continue a
+// smaller growth of the same configuration (--extend), and the final
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
 #include <optional>
 #include <string>
@@ -16,6 +17,12 @@ struct GrowthRunOptions {
   std::string label;                     // prefix of progress lines
   bool quiet = false;
   bool resume = false;
+  // A grown aggregate (or a checkpoint) of this growth to a smaller N, to
+  // continue from: its configuration must be this one apart from growth.N,
+  // growth.C and output.path. Every draw is keyed by (seed, collision), so the
+  // result equals the growth to this N from scratch. An own checkpoint
+  // (--resume) takes precedence.
+  std::string extend;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };
 

@@ -234,6 +234,60 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   EXPECT_NE(r.out.find("growth.seed is 12 here, 11 in the checkpoint"), std::string::npos) << r.out;
 }
 
+// Derivation: nothing random depends on the target N (every draw is keyed by
+// seed and projectile), so a growth to N = 4 continued to N = 7 with --extend
+// must be the growth to N = 7 from scratch, byte for byte, whether it goes on
+// from the finished file or from a checkpoint; its times are the totals.
+TEST(CliGrow, ExtendingASmallerGrowthEqualsTheGrowthFromScratch) {
+  TempDir dir("cli_extend");
+  const std::string small = dir.file("n4.txt"), ref = dir.file("n7.txt"), out = dir.file("n7_ext.txt");
+  CommandResult r = run_dustagg("grow --N 4 --seed 11 --quiet --out " + small);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("grow --N 7 --seed 11 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+
+  r = run_dustagg("grow --N 7 --seed 11 --extend " + small + " --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("extending from"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("after 4 of 7"), std::string::npos) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "extended growth differs from the growth from scratch";
+  const nlohmann::json meta = read_json(out + ".json"), small_meta = read_json(small + ".json");
+  EXPECT_EQ(meta["collisions"], read_json(ref + ".json")["collisions"]);
+  EXPECT_EQ(meta["N"], 7);
+  EXPECT_TRUE(meta["complete"].get<bool>());
+  EXPECT_GE(meta["wall_time_s"].get<double>(), small_meta["wall_time_s"].get<double>());
+  EXPECT_GE(meta["cpu_time_s"].get<double>(), small_meta["cpu_time_s"].get<double>());
+  EXPECT_TRUE(fs::exists(small)) << "the grown file extended must be kept";
+
+  // from a checkpoint of the N = 4 run at stage 3, with its recorded times
+  io::GrowthConfig g = config_of({"growth.N=7", "growth.seed=11"});
+  GrowthPlan first3 = g.plan;
+  first3.C = first3.N = 3;
+  const GrowthState st = grow(first3, g.engine, g.collision);
+  write_checkpoint(small, st, small_meta["config"], 1000.0, 700.0);
+  fs::remove(out);
+  r = run_dustagg("grow --N 7 --seed 11 --quiet --extend " + small + ".partial --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "extended from a checkpoint differs from the growth from scratch";
+  EXPECT_GT(read_json(out + ".json")["wall_time_s"].get<double>(), 1000.0);
+  EXPECT_GT(read_json(out + ".json")["cpu_time_s"].get<double>(), 700.0);
+
+  // refused, naming --extend: another configuration, a target not larger, no file
+  r = run_dustagg("grow --N 7 --seed 12 --quiet --extend " + small + " --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("--extend"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("growth.seed is 12 here, 11 in it"), std::string::npos) << r.out;
+  r = run_dustagg("grow --N 7 --seed 11 --T 300 --quiet --extend " + small + " --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("growth.T"), std::string::npos) << r.out;
+  r = run_dustagg("grow --N 4 --seed 11 --quiet --extend " + small + " --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("must be larger"), std::string::npos) << r.out;
+  r = run_dustagg("grow --N 7 --seed 11 --quiet --extend " + dir.file("none.txt") + " --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("no such file"), std::string::npos) << r.out;
+}
+
 // The stage of the checkpoint OUT.partial (+ .json) of a monomer run, or 0 if
 // there is none or its metadata and state disagree.
 std::uint32_t checkpoint_stage(const std::string& out) {
