@@ -6,9 +6,9 @@ Grows `dustagg grow --N n --seed S` for each n of `--sizes` into `--out`
 (finished runs are kept and reused, so an interrupted benchmark resumes; a
 larger size goes on from the largest finished smaller one of the same seed
 with `dustagg grow --extend`, which gives the same aggregate as a growth from
-scratch, and its times are those of the whole growth) and prints a Markdown table: wall time, CPU time (one core's cost; also right on a
-shared machine), collisions, total steps, mean and median steps per
-collision, collisions that ran to max_time, mean particle-steps per second
+scratch, and its times are those of the whole growth) and prints a Markdown
+table: wall time, CPU time (one core's cost; also right on a shared machine),
+collisions, total steps, mean and median steps per collision, collisions that ran to max_time, mean particle-steps per second
 (sum over collisions of N x steps / CPU time, or / wall time for files that
 predate cpu_time_s).
 
@@ -22,28 +22,25 @@ Example (the recorded benchmark, results/growth_benchmark.md):
 import argparse
 import json
 import os
+import re
 import shlex
 import subprocess
 import sys
 
 
+def finished(path):
+    """Whether the growth into path is finished (its sidecar says complete)."""
+    if not os.path.exists(path + ".json"):
+        return False
+    with open(path + ".json") as f:
+        return bool(json.load(f).get("complete"))
+
+
 def largest_finished_below(out, n, seed):
     """The finished growth N{m}_seed{seed}.txt in out with the largest m < n, or None."""
-    best = None
-    for name in os.listdir(out):
-        stem = name[:-len(".txt.json")] if name.endswith(".txt.json") else ""
-        if not stem.startswith("N") or not stem.endswith(f"_seed{seed}"):
-            continue
-        try:
-            m = int(stem[1:-len(f"_seed{seed}")])
-        except ValueError:
-            continue
-        path = os.path.join(out, stem + ".txt")
-        with open(path + ".json") as f:
-            complete = bool(json.load(f).get("complete"))
-        if complete and m < n and os.path.exists(path) and (best is None or m > best[0]):
-            best = (m, path)
-    return best[1] if best else None
+    sizes = [int(m.group(1)) for m in (re.fullmatch(rf"N(\d+)_seed{seed}\.txt", f) for f in os.listdir(out)) if m]
+    below = [m for m in sizes if m < n and finished(os.path.join(out, f"N{m}_seed{seed}.txt"))]
+    return os.path.join(out, f"N{max(below)}_seed{seed}.txt") if below else None
 
 
 def main():
@@ -66,11 +63,7 @@ def main():
         os.makedirs(args.out, exist_ok=True)
         path = os.path.join(args.out, f"N{n}_seed{args.seed}.txt")
         paths.append(path)
-        done = False
-        if os.path.exists(path + ".json"):
-            with open(path + ".json") as f:
-                done = bool(json.load(f).get("complete"))
-        if not done:
+        if not finished(path):
             cmd = [args.binary, "grow", "--N", str(n), "--seed", str(args.seed), "--out", path, "--resume"]
             for o in args.set:
                 cmd += ["--set", o]

@@ -64,10 +64,10 @@ struct Checkpoint {
   std::optional<double> cpu;  // their CPU time [s]; unknown for checkpoints of builds that did not record it
 };
 
-// A grown state and its sidecar (a checkpoint, or with `extension` a grown
-// aggregate of a smaller N); `key` is the option the errors name.
-Checkpoint load_state(const std::string& path, const std::string& key, const GrowthRunOptions& opt, double density,
-                      bool extension) {
+// A grown state and its sidecar: a checkpoint (--resume), or with `extension`
+// a grown aggregate of a smaller N (--extend), the option the errors name.
+Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, double density, bool extension) {
+  const std::string key = extension ? "--extend" : "--resume";
   std::ifstream in(path + ".json");
   if (!in) throw ConfigError(key, "\"" + path + ".json\"", "cannot read the sidecar of " + path);
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -106,14 +106,14 @@ Checkpoint load_state(const std::string& path, const std::string& key, const Gro
 std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
   namespace fs = std::filesystem;
   if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
-  return load_state(partial, "--resume", opt, density, false);
+  return load_state(partial, opt, density, false);
 }
 
 // The growth to continue with --extend: it must exist and be smaller than the plan.
 Checkpoint load_extension(const std::string& path, const GrowthRunOptions& opt, const GrowthPlan& plan,
                           double density) {
   if (!std::filesystem::exists(path)) throw ConfigError("--extend", "\"" + path + "\"", "no such file");
-  Checkpoint cp = load_state(path, "--extend", opt, density, true);
+  Checkpoint cp = load_state(path, opt, density, true);
   if (cp.state.projectiles_used >= plan.C)
     throw ConfigError("--extend", "\"" + path + "\"",
                       "it has " + std::to_string(cp.state.aggregate.size()) + " spheres already; growth.N = " +
@@ -138,22 +138,20 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   double wall_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
   std::optional<double> cpu_before = 0.0;  // unknown (and so the total) if the checkpoint did not record it
   std::optional<Checkpoint> cp;
-  std::string from = partial, key = "--resume";
   if (opt.resume) cp = load_checkpoint(partial, opt, g.engine.density);
-  if (!cp && !opt.extend.empty()) {
-    cp = load_extension(opt.extend, opt, plan, g.engine.density);
-    from = opt.extend;
-    key = "--extend";
-  }
+  const bool extending = !cp && !opt.extend.empty();
+  if (extending) cp = load_extension(opt.extend, opt, plan, g.engine.density);
   if (cp) {
+    const std::string& from = extending ? opt.extend : partial;
     if (keep_stages)
-      throw ConfigError(key, "\"" + from + "\"", "cannot continue a run that keeps every stage; start it again");
+      throw ConfigError(extending ? "--extend" : "--resume", "\"" + from + "\"",
+                        "cannot continue a run that keeps every stage; start it again");
     resume = std::move(cp->state);
     wall_before = cp->wall;
     cpu_before = cp->cpu;
     if (!opt.quiet)
       std::fprintf(stderr, "%s %s from %s after %u of %u projectiles (%.1f s of wall time before)\n",
-                   opt.label.c_str(), key == "--resume" ? "resuming" : "extending", from.c_str(),
+                   opt.label.c_str(), extending ? "extending" : "resuming", from.c_str(),
                    resume->projectiles_used, plan.C, wall_before);
   }
 
