@@ -64,10 +64,14 @@ struct Checkpoint {
   std::optional<double> cpu;  // their CPU time [s]; unknown for checkpoints of builds that did not record it
 };
 
-// A grown state and its sidecar: a checkpoint (--resume), or with `extension`
-// a grown aggregate of a smaller N (--extend), the option the errors name.
+// The option that continues a run from a state: --extend (a grown aggregate
+// of a smaller N) or --resume (a checkpoint); errors about the state name it.
+const char* continuation_option(bool extension) { return extension ? "--extend" : "--resume"; }
+
+// A grown state and its sidecar: a checkpoint, or with `extension` a grown
+// aggregate of a smaller N.
 Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, double density, bool extension) {
-  const std::string key = extension ? "--extend" : "--resume";
+  const std::string key = continuation_option(extension);
   std::ifstream in(path + ".json");
   if (!in) throw ConfigError(key, "\"" + path + ".json\"", "cannot read the sidecar of " + path);
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -144,7 +148,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (cp) {
     const std::string& from = extending ? opt.extend : partial;
     if (keep_stages)
-      throw ConfigError(extending ? "--extend" : "--resume", "\"" + from + "\"",
+      throw ConfigError(continuation_option(extending), "\"" + from + "\"",
                         "cannot continue a run that keeps every stage; start it again");
     resume = std::move(cp->state);
     wall_before = cp->wall;
