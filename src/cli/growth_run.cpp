@@ -9,6 +9,7 @@
 
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "growth/progress_estimate.hpp"
 #include "io/aggregate_file.hpp"
 #include "io/growth_records.hpp"
 #include "io/json_util.hpp"
@@ -159,7 +160,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                    resume->projectiles_used, plan.C, wall_before);
   }
 
-  const double first_projectile = resume ? resume->projectiles_used : 1.0;  // ETA: from this run's own pace
+  const std::size_t first_record = resume ? resume->records.size() : 0;  // collisions before this run (ETA)
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -169,10 +170,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                           metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false));
     if (opt.quiet || st.records.empty()) return;
     const CollisionRecord& r = st.records.back();
-    // cost of a collision ~ spheres in it: projectiles p < P weigh sum p (in M units)
-    const auto work = [](double p) { return 0.5 * p * (p + 1.0); };
-    const double done = work(st.projectiles_used) - work(first_projectile), todo = work(plan.C) - work(st.projectiles_used);
-    const double eta = done > 0 ? wall / done * todo : 0.0;
+    const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);
     if (plan.mode == GrowthMode::sticking)
       std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index, plan.C - 1,
                    st.aggregate.size(), r.misses, wall);

@@ -1,0 +1,53 @@
+// The progress line's estimate of the wall time left (growth/progress_estimate.hpp).
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "growth/progress_estimate.hpp"
+
+namespace dustagg {
+namespace {
+
+std::vector<CollisionRecord> records(const std::vector<std::uint64_t>& steps) {
+  std::vector<CollisionRecord> r(steps.size());
+  for (std::size_t k = 0; k < steps.size(); ++k) {
+    r[k].index = static_cast<std::uint32_t>(k + 1);
+    r[k].steps = steps[k];
+  }
+  return r;
+}
+
+TEST(ProgressEstimate, ConstantStepsGiveTheWorkLeftAtThisRunsPace) {
+  // collisions 1-3 of C = 10 monomers, 1000 steps each, all in this run, at
+  // 1e4 particle-steps/s: done 1000 (2 + 3 + 4) particle-steps in 0.9 s;
+  // left collisions 4-9 with 5 ... 10 spheres: 1000 * 45 / 1e4 = 4.5 s
+  const auto r = records({1000, 1000, 1000});
+  EXPECT_NEAR(remaining_seconds(r, 0, 1, 10, 0.9), 4.5, 1e-12);
+  // fragments of M = 5: five times the spheres, five times the work done
+  // in the same time (a pace five times higher), so the same time left
+  EXPECT_NEAR(remaining_seconds(r, 0, 5, 10, 0.9), 4.5, 1e-12);
+}
+
+TEST(ProgressEstimate, PaceIsThisRunsAndStepsAreTheLastWindowsOfTheWholeGrowth) {
+  // collisions 1-4 came from a checkpoint (1000 steps each); this run did
+  // collision 5 (spheres 6) with 31000 steps in 1.86 s: 1e5 particle-steps/s.
+  // Window 5: mean steps (4 * 1000 + 31000) / 5 = 7000; left collisions 6-9,
+  // spheres 7 ... 10 = 34: 7000 * 34 / 1e5 = 2.38 s
+  const auto r = records({1000, 1000, 1000, 1000, 31000});
+  EXPECT_NEAR(remaining_seconds(r, 4, 1, 10, 1.86, 5), 2.38, 1e-12);
+  // window 1: this run's collision alone sets the steps, 31000 * 34 / 1e5
+  EXPECT_NEAR(remaining_seconds(r, 4, 1, 10, 1.86, 1), 10.54, 1e-12);
+  // a window longer than the growth takes every collision
+  EXPECT_NEAR(remaining_seconds(r, 4, 1, 10, 1.86, 100), 2.38, 1e-12);
+}
+
+TEST(ProgressEstimate, NothingToGoOnOrNothingLeftIsZero) {
+  const auto r = records({1000, 1000});
+  EXPECT_EQ(remaining_seconds(r, 2, 1, 10, 5.0), 0.0);  // no collision in this run yet
+  EXPECT_EQ(remaining_seconds(r, 0, 1, 10, 0.0), 0.0);  // no time measured
+  EXPECT_EQ(remaining_seconds(r, 0, 1, 3, 1.0), 0.0);   // collisions 1 and 2 of C = 3: done
+  EXPECT_EQ(remaining_seconds(records({0}), 0, 1, 10, 1.0), 0.0);  // no steps (cannot happen; no division by zero)
+}
+
+}  // namespace
+}  // namespace dustagg
