@@ -30,7 +30,8 @@ inline double remaining_seconds(std::span<const CollisionRecord> records, std::s
   if (done <= first_of_run || !(wall_of_run > 0.0) || done + 1 >= C || window == 0) return 0.0;
   const auto spheres = [M](std::uint32_t k) { return static_cast<double>(k + 1) * M; };
   double run_work = 0.0;  // particle-steps of this run
-  for (std::size_t k = first_of_run; k < done; ++k) run_work += static_cast<double>(records[k].steps) * spheres(records[k].index);
+  for (std::size_t k = first_of_run; k < done; ++k)
+    run_work += static_cast<double>(records[k].steps) * spheres(records[k].index);
   if (!(run_work > 0.0)) return 0.0;
   const std::size_t n = std::min(window, done);
   double steps = 0.0;
