@@ -170,15 +170,16 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                           metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false));
     if (opt.quiet || st.records.empty()) return;
     const CollisionRecord& r = st.records.back();
-    const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);
-    if (plan.mode == GrowthMode::sticking)
+    if (plan.mode == GrowthMode::sticking) {
       std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index, plan.C - 1,
                    st.aggregate.size(), r.misses, wall);
-    else
-      std::fprintf(stderr, "%s %u/%u N=%zu v=%.3g cm/s t=%.3g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
-                   opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
-                   static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
-                   r.contacts, wall, eta);
+      return;
+    }
+    const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);  // only collisions take steps
+    std::fprintf(stderr, "%s %u/%u N=%zu v=%.3g cm/s t=%.3g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
+                 opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
+                 static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
+                 r.contacts, wall, eta);
   };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
