@@ -1,16 +1,19 @@
 // Growth of whole aggregates (growth/grow.hpp, SPEC sections 5-6).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
+#include "core/constants.hpp"
 #include "core/error.hpp"
 #include "growth/connectivity.hpp"
 #include "growth/grow.hpp"
 #include "growth_test_support.hpp"
 #include "io/aggregate_file.hpp"
+#include "physics/van_der_waals.hpp"
 
 namespace dustagg {
 namespace {
@@ -50,6 +53,35 @@ void expect_grown(const GrowthState& st, const GrowthPlan& plan) {
   }
 }
 
+// Derivation: the reference time-step rule (SPEC 3) with the stiffness rule
+// (SPEC 2), where k_in sets k_eff: dt = c sqrt(m_min / k_in) with
+// k_in = kappa (4 pi rho / 3) r_max v_eff^2 / dmax^2 and m_min = (4 pi rho / 3)
+// r_min^3, i.e. dt v_eff = (c dmax / sqrt(kappa)) r_min^(3/2) / r_max^(1/2),
+// r_min and r_max over the spheres in motion (0..k for collision k, monomers
+// in order of arrival), v_eff = max(v, v_floor). Returns how many collisions
+// brought a new smallest or largest monomer, so that a caller can require the
+// check to discriminate (a rule fed the target alone would fail there).
+int expect_time_steps_follow_the_smallest_and_largest_monomer(const GrowthState& st, const EngineConfig& e) {
+  const SphereStore& a = st.aggregate;
+  const double scale = e.c * e.stiffness.dmax / std::sqrt(e.stiffness.kappa);
+  int new_extremes = 0;
+  double r_min = a.radius[0], r_max = a.radius[0];
+  for (const CollisionRecord& rec : st.records) {
+    const double r = a.radius[rec.index];
+    if (r < r_min || r > r_max) ++new_extremes;
+    r_min = std::min(r_min, r);
+    r_max = std::max(r_max, r);
+    // the k_in branch of k_eff holds (else the closed form below does not apply)
+    const double v_eff = std::max(rec.speed, e.stiffness.v_floor);
+    const double k_in = e.stiffness.kappa * (4.0 * constants::pi * e.density / 3.0) * r_max * v_eff * v_eff /
+                        (e.stiffness.dmax * e.stiffness.dmax);
+    EXPECT_GT(k_in * e.stiffness.dmax * r_min, vdw::force(e.contact.h_min, r_max, r_min, e.contact.hamaker));
+    const double expected = scale * std::pow(r_min, 1.5) / std::sqrt(r_max) / v_eff;
+    EXPECT_NEAR(rec.dt / expected, 1.0, 1e-12) << "collision " << rec.index;
+  }
+  return new_extremes;
+}
+
 // Derivation: 9 thermal monomer collisions at 1000 K, each far below the
 // sticking speed, must all stick (retries allowed) into one connected piece of
 // exactly 10 monomers with contacts only slightly overlapping.
@@ -73,6 +105,8 @@ TEST(Grow, TenMonomersGiveOneConnectedAggregate) {
   EXPECT_GE(settled, 8) << "the settle criterion rarely fires";
   // lognormal radii (the default) differ
   EXPECT_NE(st.aggregate.radius[0], st.aggregate.radius[1]);
+  // each collision's time step follows its smallest and largest monomer so far
+  EXPECT_GE(expect_time_steps_follow_the_smallest_and_largest_monomer(st, EngineConfig{}), 2);
 }
 
 // Derivation: C = 4 fragments of M = 5 from a monomer-grown library (stage-5
