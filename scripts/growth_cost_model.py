@@ -112,7 +112,7 @@ def main():
         if size < n:
             # the rest of this growth: its radii so far, then random draws
             r_all = np.concatenate([np.broadcast_to(r[:size], (args.draws, size)), radii[:, size:]], axis=1)
-            rest = (weight[size:] * (thermal_scale(r_all) * extreme_factor(r_all))[:, size:]).sum(axis=1) / p
+            rest = (work(r_all) - own) / p
             total = meta["cpu_time_s"] + rest.mean()
             line += f"  {total:.0f}  ({total / 86400:.2f})"
         print(line)

@@ -31,7 +31,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("file", help="aggregate file; its sidecar is FILE.json")
     ap.add_argument("--v-floor", type=float, default=None,
-                    help="stiffness.v_floor [cm/s]; default: from the sidecar, else 1")
+                    help="stiffness.v_floor [cm/s]; default: the sidecar's")
     args = ap.parse_args()
 
     with open(args.file + ".json") as f:
