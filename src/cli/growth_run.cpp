@@ -176,7 +176,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       return;
     }
     const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);  // only collisions take steps
-    std::fprintf(stderr, "%s %u/%u N=%zu v=%.3g cm/s t=%.3g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
+    std::fprintf(stderr, "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
                  opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
                  static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
                  r.contacts, wall, eta);
