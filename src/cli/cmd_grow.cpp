@@ -1,6 +1,8 @@
 // `dustagg grow [CONFIG.toml]`: grows one aggregate (SPEC sections 5-6).
 #include <cstdio>
+#include <cstdlib>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,7 @@ struct GrowArgs {
   std::vector<std::string> sets;
   std::string n, m, c, t, seed, mode, library, out, extend;
   bool resume = false, quiet = false;
+  std::optional<double> stop_after;
 };
 
 void run(const GrowArgs& a) {
@@ -40,6 +43,7 @@ void run(const GrowArgs& a) {
   opt.quiet = a.quiet;
   opt.resume = a.resume;
   opt.extend = a.extend;
+  opt.stop_after = a.stop_after;
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
   if (!a.quiet)
@@ -66,6 +70,18 @@ void add_grow_command(CLI::App& app) {
   sub->add_option("--extend", a->extend,
                   "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
                   "only growth.N, growth.C and output.path may differ from its configuration");
+  sub->add_option("--stop-after", a->stop_after,
+                  "stop after the first collision that ends with SECONDS of this run's wall time used, keeping "
+                  "the checkpoint (exit status 3; continue with --resume): for batch jobs with a time limit")
+      ->type_name("SECONDS")
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            char* end = nullptr;
+            const double x = std::strtod(v.c_str(), &end);
+            return end != v.c_str() && *end == '\0' && x >= 0.0 ? std::string()
+                                                                   : "must be seconds >= 0, not \"" + v + "\"";
+          },
+          ""));
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

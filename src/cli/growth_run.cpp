@@ -168,18 +168,28 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     if (st.projectiles_used < plan.C)
       io::write_aggregate(partial, st.aggregate,
                           metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false));
-    if (opt.quiet || st.records.empty()) return;
-    const CollisionRecord& r = st.records.back();
-    if (plan.mode == GrowthMode::sticking) {
-      std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index, plan.C - 1,
-                   st.aggregate.size(), r.misses, wall);
-      return;
+    if (st.records.size() <= first_record) return;  // no collision of this run yet
+    if (!opt.quiet) {
+      const CollisionRecord& r = st.records.back();
+      if (plan.mode == GrowthMode::sticking) {
+        std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index,
+                     plan.C - 1, st.aggregate.size(), r.misses, wall);
+      } else {
+        const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);  // only collisions take steps
+        std::fprintf(stderr,
+                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
+                     opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
+                     static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
+                     r.contacts, wall, eta);
+      }
     }
-    const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);  // only collisions take steps
-    std::fprintf(stderr, "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
-                 opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
-                 static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
-                 r.contacts, wall, eta);
+    if (opt.stop_after && wall >= *opt.stop_after && st.projectiles_used < plan.C)
+    {
+      char msg[128];
+      std::snprintf(msg, sizeof msg, "stopped (--stop-after %g s, %.1f s used) after %u of %u projectiles", *opt.stop_after,
+                    wall, st.projectiles_used, plan.C);
+      throw GrowthStopped(std::string(msg) + "; the checkpoint " + partial + " is kept: run again with --resume");
+    }
   };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();

@@ -4,6 +4,7 @@
 // smaller growth of the same configuration (--extend), and the final
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -23,6 +24,9 @@ struct GrowthRunOptions {
   // result equals the growth to this N from scratch. An own checkpoint
   // (--resume) takes precedence.
   std::string extend;
+  // Stop, checkpoint kept, after the first collision of this run that ends
+  // with at least this much wall time of the run used [s] (--stop-after).
+  std::optional<double> stop_after;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };
 
@@ -30,6 +34,12 @@ struct GrowthRunResult {
   GrowthState state;
   LibraryAggregate stages;  // every stage, when asked for
   double wall_seconds = 0.0;
+};
+
+// Thrown when a run stops at --stop-after: its checkpoint is on disk and
+// --resume continues it (main exits with status 3).
+struct GrowthStopped : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 // Grows plan into g.output (checkpointing on the way) and writes it with metadata.

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/commands.hpp"
+#include "cli/growth_run.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
 
@@ -21,6 +22,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const dustagg::cli::GrowthStopped& e) {
+    std::fprintf(stderr, "dustagg: %s\n", e.what());
+    return 3;
   } catch (const dustagg::ConfigError& e) {
     std::fprintf(stderr, "dustagg: configuration error: %s\n", e.what());
     return 2;

@@ -234,6 +234,44 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   EXPECT_NE(r.out.find("growth.seed is 12 here, 11 in the checkpoint"), std::string::npos) << r.out;
 }
 
+// --stop-after 0 stops after every collision of a run, checkpoint kept, with
+// exit status 3; resuming again and again must give the uninterrupted file
+// byte for byte (every draw is keyed by seed and projectile), after exactly
+// C - 2 stops (the last collision finishes the growth instead).
+TEST(CliGrow, StopAfterKeepsTheCheckpointAndResumesToTheSameFile) {
+  TempDir dir("cli_stop_after");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 6 --seed 11 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+
+  int stops = 0;
+  for (int run = 0; run < 10; ++run) {
+    r = run_dustagg("grow --N 6 --seed 11 --stop-after 0 --resume --out " + out);
+    if (r.rc == 0) break;
+    ASSERT_EQ(r.rc, 3) << r.out;
+    ++stops;
+    EXPECT_NE(r.out.find("after " + std::to_string(stops + 1) + " of 6 projectiles"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("--resume"), std::string::npos) << r.out;
+    ASSERT_TRUE(fs::exists(out + ".partial")) << "no checkpoint kept";
+    EXPECT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), stops + 1);
+    EXPECT_FALSE(fs::exists(out)) << "a stopped run wrote the final file";
+  }
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(stops, 4);
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped and resumed run differs from the uninterrupted one";
+  EXPECT_FALSE(fs::exists(out + ".partial")) << "checkpoint left behind";
+
+  // a limit that is never reached changes nothing
+  fs::remove(out);
+  r = run_dustagg("grow --N 6 --seed 11 --quiet --stop-after 1e6 --out " + out);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+
+  r = run_dustagg("grow --N 6 --seed 11 --quiet --stop-after -1 --out " + out);
+  EXPECT_NE(r.rc, 0);
+  EXPECT_NE(r.out.find("--stop-after"), std::string::npos) << r.out;
+}
+
 // Derivation: nothing random depends on the target N (every draw is keyed by
 // seed and projectile), so a growth to N = 4 continued to N = 7 with --extend
 // must be the growth to N = 7 from scratch, byte for byte, whether it goes on
