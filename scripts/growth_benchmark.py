@@ -52,6 +52,9 @@ def main():
     ap.add_argument("--files", nargs="*", default=[], help="summarise these grown aggregates instead (.txt; reads .txt.json)")
     ap.add_argument("--from-scratch", action="store_true",
                     help="grow every size from the first monomer, not by extending a smaller finished one")
+    ap.add_argument("--stop-after", type=float, metavar="SECONDS",
+                    help="pass to dustagg grow: stop after the first collision that ends past SECONDS of wall time, "
+                         "checkpoint kept; this script then exits with status 3 (run it again to go on)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
     args = ap.parse_args()
     if not args.files and not args.out:
@@ -71,7 +74,15 @@ def main():
             if smaller:
                 print(f"growth_benchmark: N = {n} goes on from {smaller} (--extend)", file=sys.stderr)
                 cmd += ["--extend", smaller]
-            subprocess.run(cmd, check=True)
+            if args.stop_after is not None:
+                cmd += ["--stop-after", repr(args.stop_after)]
+            rc = subprocess.run(cmd).returncode
+            if rc == 3:  # stopped by --stop-after, checkpoint kept
+                print(f"growth_benchmark: N = {n} stopped (--stop-after); run the same command again to go on",
+                      file=sys.stderr)
+                sys.exit(3)
+            if rc != 0:
+                sys.exit(f"growth_benchmark: dustagg grow failed (exit status {rc}): {shlex.join(cmd)}")
     for path in paths:
         with open(path + ".json") as f:
             j = json.load(f)
