@@ -1,6 +1,6 @@
 // `dustagg grow [CONFIG.toml]`: grows one aggregate (SPEC sections 5-6).
+#include <chrono>
 #include <cstdio>
-#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
@@ -8,6 +8,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/growth_run.hpp"
+#include "cli/stop_after_option.hpp"
 #include "io/config.hpp"
 #include "io/json_util.hpp"
 
@@ -43,7 +44,7 @@ void run(const GrowArgs& a) {
   opt.quiet = a.quiet;
   opt.resume = a.resume;
   opt.extend = a.extend;
-  opt.stop_after = a.stop_after;
+  if (a.stop_after) opt.stop_after = GrowthRunOptions::StopAfter{*a.stop_after, std::chrono::steady_clock::now()};
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
   if (!a.quiet)
@@ -70,18 +71,7 @@ void add_grow_command(CLI::App& app) {
   sub->add_option("--extend", a->extend,
                   "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
                   "only growth.N, growth.C and output.path may differ from its configuration");
-  sub->add_option("--stop-after", a->stop_after,
-                  "stop after the first collision that ends with SECONDS of this run's wall time used, keeping "
-                  "the checkpoint (exit status 3; continue with --resume): for batch jobs with a time limit")
-      ->type_name("SECONDS")
-      ->check(CLI::Validator(
-          [](std::string& v) {
-            char* end = nullptr;
-            const double x = std::strtod(v.c_str(), &end);
-            return end != v.c_str() && *end == '\0' && x >= 0.0 ? std::string()
-                                                                   : "must be seconds >= 0, not \"" + v + "\"";
-          },
-          ""));
+  add_stop_after_option(sub, a->stop_after);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

@@ -1,14 +1,17 @@
 // `dustagg library DIR [CONFIG.toml]`: grows the fragment library (SPEC
 // section 5): K aggregates one monomer at a time, every stage kept.
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "cli/commands.hpp"
 #include "cli/growth_run.hpp"
+#include "cli/stop_after_option.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "io/atomic_file.hpp"
@@ -26,6 +29,7 @@ struct LibraryArgs {
   long count = 30, size = 300;
   std::string seed, t;
   bool quiet = false;
+  std::optional<double> stop_after;
 };
 
 void run(const LibraryArgs& a) {
@@ -62,6 +66,8 @@ void run(const LibraryArgs& a) {
   }
   io::write_file_atomically(meta_path, meta.dump(2) + "\n");
 
+  std::optional<GrowthRunOptions::StopAfter> stop;
+  if (a.stop_after) stop = GrowthRunOptions::StopAfter{*a.stop_after, std::chrono::steady_clock::now()};
   const std::uint64_t base_seed = g.plan.seed;
   for (long k = 0; k < a.count; ++k) {
     const std::string path = io::library_aggregate_path(a.dir, static_cast<std::size_t>(k));
@@ -76,6 +82,8 @@ void run(const LibraryArgs& a) {
     GrowthRunOptions opt;
     opt.label = "[library " + std::to_string(k + 1) + "/" + std::to_string(a.count) + "]";
     opt.quiet = a.quiet;
+    opt.resume = true;  // an aggregate that an interrupted run left partway goes on from its checkpoint
+    opt.stop_after = stop;
     opt.config = to_json(cfg.resolved());
     const GrowthRunResult r = run_growth(gk, opt, true);
     // the stage file is the library aggregate; its sidecar holds the final
@@ -112,6 +120,7 @@ void add_library_command(CLI::App& app) {
   sub->add_option("--seed", a->seed, "base seed (growth.seed)");
   sub->add_option("--T", a->t, "temperature [K] (growth.T)");
   sub->add_option("--set", a->sets, "override any key");
+  add_stop_after_option(sub, a->stop_after);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

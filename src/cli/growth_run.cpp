@@ -1,5 +1,6 @@
 #include "cli/growth_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -126,6 +127,35 @@ Checkpoint load_extension(const std::string& path, const GrowthRunOptions& opt, 
   return cp;
 }
 
+// The stages of a checkpointed run that keeps every stage: one per projectile
+// used, the last one the state (they are written first, so a crash may leave
+// them one ahead, never behind).
+LibraryAggregate checkpointed_stages(const std::string& from, const std::string& stages_path, const GrowthState& st,
+                                     bool extension) {
+  const std::string key = continuation_option(extension);
+  if (extension)
+    throw ConfigError(key, "\"" + from + "\"", "cannot extend a growth that keeps every stage; grow it again");
+  if (!std::filesystem::exists(stages_path))
+    throw ConfigError(key, "\"" + from + "\"",
+                      "its stages (" + stages_path + ") are missing, so this run, which keeps every stage, cannot "
+                      "continue it; remove it and start again");
+  LibraryAggregate a = io::read_library_aggregate(stages_path);
+  if (a.stages.size() < st.projectiles_used || a.stages.size() > st.projectiles_used + 1)
+    throw ConfigError(key, "\"" + from + "\"",
+                      "its stages (" + std::to_string(a.stages.size()) + " in " + stages_path + ") and state (" +
+                          std::to_string(st.projectiles_used) +
+                          " projectiles) disagree: it was torn by a crash; remove it and start again");
+  a.stages.resize(st.projectiles_used);
+  const Projectile& last = a.stages.back();
+  if (last.size() != st.aggregate.size() ||
+      !std::equal(last.pos.begin(), last.pos.end(), st.aggregate.pos.begin(),
+                  [](const Vec3& p, const Vec3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }))
+    throw ConfigError(key, "\"" + from + "\"",
+                      "its last stage in " + stages_path +
+                          " is not its state: it was torn by a crash; remove it and start again");
+  return a;
+}
+
 }  // namespace
 
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages) {
@@ -133,6 +163,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const auto t0 = clock::now();
   const std::clock_t c0 = std::clock();
   const std::string partial = g.output + ".partial";
+  const std::string stages_partial = partial + ".stages";  // every stage so far, when kept
   GrowthRunResult res;
 
   GrowthPlan plan = g.plan;
@@ -148,9 +179,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (extending) cp = load_extension(opt.extend, opt, plan, g.engine.density);
   if (cp) {
     const std::string& from = extending ? opt.extend : partial;
-    if (keep_stages)
-      throw ConfigError(continuation_option(extending), "\"" + from + "\"",
-                        "cannot continue a run that keeps every stage; start it again");
+    if (keep_stages) res.stages = checkpointed_stages(from, stages_partial, cp->state, extending);
     resume = std::move(cp->state);
     wall_before = cp->wall;
     cpu_before = cp->cpu;
@@ -165,9 +194,12 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
     if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
-    if (st.projectiles_used < plan.C)
+    if (st.projectiles_used < plan.C) {
+      // the stages go first, so that they are never behind the state
+      if (keep_stages) io::write_library_stages(stages_partial, res.stages, g.engine.density);
       io::write_aggregate(partial, st.aggregate,
                           metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false));
+    }
     if (st.records.size() <= first_record) return;  // no collision of this run yet
     if (!opt.quiet) {
       const CollisionRecord& r = st.records.back();
@@ -183,12 +215,14 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                      r.contacts, wall, eta);
       }
     }
-    if (opt.stop_after && wall >= *opt.stop_after && st.projectiles_used < plan.C)
-    {
+    if (!opt.stop_after || st.projectiles_used >= plan.C) return;
+    const double used = std::chrono::duration<double>(clock::now() - opt.stop_after->since).count();
+    if (used >= opt.stop_after->seconds) {
       char msg[128];
-      std::snprintf(msg, sizeof msg, "stopped (--stop-after %g s, %.1f s used) after %u of %u projectiles", *opt.stop_after,
-                    wall, st.projectiles_used, plan.C);
-      throw GrowthStopped(std::string(msg) + "; the checkpoint " + partial + " is kept: run again with --resume");
+      std::snprintf(msg, sizeof msg, "stopped (--stop-after %g s, %.1f s used) after %u of %u projectiles",
+                    opt.stop_after->seconds, used, st.projectiles_used, plan.C);
+      throw GrowthStopped(std::string(msg) + "; the checkpoint " + partial +
+                          " is kept: the same command continues it (dustagg grow with --resume)");
     }
   };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
@@ -199,6 +233,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
   std::filesystem::remove(partial);
   std::filesystem::remove(partial + ".json");
+  std::filesystem::remove(stages_partial);
   return res;
 }
 

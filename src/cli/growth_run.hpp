@@ -1,8 +1,10 @@
 #pragma once
 // Running one growth for the CLI: progress lines on stderr, a checkpoint after
-// every stage (PATH.partial + .json, atomic), resume from it, continue a
+// every stage (PATH.partial + .json, atomic; with every stage kept also
+// PATH.partial.stages, in the library format), resume from it, continue a
 // smaller growth of the same configuration (--extend), and the final
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
+#include <chrono>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -24,9 +26,13 @@ struct GrowthRunOptions {
   // result equals the growth to this N from scratch. An own checkpoint
   // (--resume) takes precedence.
   std::string extend;
-  // Stop, checkpoint kept, after the first collision of this run that ends
-  // with at least this much wall time of the run used [s] (--stop-after).
-  std::optional<double> stop_after;
+  // --stop-after: stop, checkpoint kept, after the first collision that ends
+  // with at least `seconds` of wall time used since `since` (the command's start).
+  struct StopAfter {
+    double seconds = 0.0;
+    std::chrono::steady_clock::time_point since;
+  };
+  std::optional<StopAfter> stop_after;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };
 

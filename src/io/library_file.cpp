@@ -36,6 +36,27 @@ void write_library_stages(const std::string& path, const LibraryAggregate& a, do
   write_file_atomically(path, format_library_aggregate(a, density));
 }
 
+LibraryAggregate read_library_aggregate(const std::string& path) {
+  const AggregateText t = read_aggregate_text(path);
+  std::map<std::string, std::size_t> col;
+  for (std::size_t c = 0; c < t.columns.size(); ++c) col[t.columns[c]] = c;
+  for (const char* name : {"stage", "vx", "vy", "vz", "wx", "wy", "wz"})
+    if (!col.count(name)) throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a library file");
+  LibraryAggregate a;
+  for (std::size_t i = 0; i < t.x.size(); ++i) {
+    const auto stage = static_cast<std::size_t>(t.values[col["stage"]][i]);
+    if (stage < 1 || stage > a.stages.size() + 1)
+      throw AggregateFileError(path, i + 2, "stages must count up from 1");
+    if (stage == a.stages.size() + 1) a.stages.emplace_back();
+    Projectile& p = a.stages.back();
+    p.pos.push_back(t.x[i]);
+    p.radius.push_back(t.r[i]);
+    p.vel.push_back({t.values[col["vx"]][i], t.values[col["vy"]][i], t.values[col["vz"]][i]});
+    p.omega.push_back({t.values[col["wx"]][i], t.values[col["wy"]][i], t.values[col["wz"]][i]});
+  }
+  return a;
+}
+
 FragmentLibrary read_library(const std::string& dir, double /*density*/) {
   namespace fs = std::filesystem;
   if (!fs::is_directory(dir))
@@ -45,23 +66,7 @@ FragmentLibrary read_library(const std::string& dir, double /*density*/) {
   for (std::size_t k = 0;; ++k) {
     const std::string path = library_aggregate_path(dir, k);
     if (!fs::exists(path)) break;
-    const AggregateText t = read_aggregate_text(path);
-    std::map<std::string, std::size_t> col;
-    for (std::size_t c = 0; c < t.columns.size(); ++c) col[t.columns[c]] = c;
-    for (const char* name : {"stage", "vx", "vy", "vz", "wx", "wy", "wz"})
-      if (!col.count(name)) throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a library file");
-    LibraryAggregate a;
-    for (std::size_t i = 0; i < t.x.size(); ++i) {
-      const auto stage = static_cast<std::size_t>(t.values[col["stage"]][i]);
-      if (stage < 1 || stage > a.stages.size() + 1)
-        throw AggregateFileError(path, i + 2, "stages must count up from 1");
-      if (stage == a.stages.size() + 1) a.stages.emplace_back();
-      Projectile& p = a.stages.back();
-      p.pos.push_back(t.x[i]);
-      p.radius.push_back(t.r[i]);
-      p.vel.push_back({t.values[col["vx"]][i], t.values[col["vy"]][i], t.values[col["vz"]][i]});
-      p.omega.push_back({t.values[col["wx"]][i], t.values[col["wy"]][i], t.values[col["wz"]][i]});
-    }
+    LibraryAggregate a = read_library_aggregate(path);
     for (std::size_t m = 0; m < a.stages.size(); ++m)
       if (a.stages[m].size() != m + 1)
         throw AggregateFileError(path, 0, "stage " + std::to_string(m + 1) + " holds " +

@@ -22,6 +22,9 @@ namespace dustagg::io {
 std::string library_aggregate_path(const std::string& dir, std::size_t k);  // k from 0
 std::string format_library_aggregate(const LibraryAggregate& a, double density);
 void write_library_stages(const std::string& path, const LibraryAggregate& a, double density);  // atomic
+// Reads the stages of one file in the library format (AggregateFileError if
+// it is not one); read_library also checks that stage M holds M spheres.
+LibraryAggregate read_library_aggregate(const std::string& path);
 // Reads a library directory; throws ConfigError (key growth.library) naming the
 // path if it is missing or holds no aggregate, AggregateFileError for bad files.
 FragmentLibrary read_library(const std::string& dir, double density);

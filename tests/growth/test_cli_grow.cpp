@@ -556,6 +556,78 @@ TEST(CliGrow, LibraryThenFragmentGrowth) {
 // Rerunning `dustagg library` on a directory made with another configuration
 // (here: another size, seed and temperature) must not keep the old aggregates
 // under new metadata: either refuse, or regrow them.
+// A library run stopped after every collision (--stop-after 0) goes on from
+// the aggregate in progress, its stages checkpointed with it: run again and
+// again it must give the uninterrupted library byte for byte (stage files
+// and every collision record), after one stop per collision that does not
+// finish an aggregate: 2 aggregates of 4 monomers, 3 collisions each.
+TEST(CliGrow, LibraryStoppedPartwayResumesTheAggregateInProgress) {
+  TempDir dir("cli_lib_stop");
+  const std::string ref = dir.file("ref"), lib = dir.file("lib");
+  CommandResult r = run_dustagg("library " + ref + " --count 2 --size 4 --seed 5 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+
+  int stops = 0;
+  for (int run = 0; run < 12; ++run) {
+    r = run_dustagg("library " + lib + " --count 2 --size 4 --seed 5 --stop-after 0");
+    if (r.rc == 0) break;
+    ASSERT_EQ(r.rc, 3) << r.out;
+    ++stops;
+    if (stops > 1) EXPECT_NE(r.out.find("resuming from"), std::string::npos) << r.out;
+    const std::string partial = (stops <= 2 ? io::library_aggregate_path(lib, 0) : io::library_aggregate_path(lib, 1)) +
+                                ".final.partial";
+    ASSERT_TRUE(fs::exists(partial + ".stages")) << r.out;
+    const LibraryAggregate st = io::read_library_aggregate(partial + ".stages");
+    EXPECT_EQ(st.stages.size(), static_cast<std::size_t>(stops <= 2 ? stops + 1 : stops - 1));
+  }
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(stops, 4);  // after collisions 1 and 2 of each aggregate; collision 3 finishes it
+  for (std::size_t k = 0; k < 2; ++k) {
+    const std::string a = io::library_aggregate_path(ref, k), b = io::library_aggregate_path(lib, k);
+    EXPECT_EQ(read_bytes(b), read_bytes(a)) << "aggregate " << k + 1 << " differs from the uninterrupted library";
+    EXPECT_EQ(read_json(b + ".json")["collisions"], read_json(a + ".json")["collisions"]);
+    EXPECT_EQ(read_json(b + ".json")["stage_metrics"], read_json(a + ".json")["stage_metrics"]);
+    EXPECT_FALSE(fs::exists(b + ".final.partial.stages")) << "stage checkpoint left behind";
+  }
+}
+
+// `grow` that keeps every stage (output.snapshots) resumes too, and a
+// checkpoint without its stages is refused, naming --resume.
+TEST(CliGrow, GrowthKeepingEveryStageResumesWithItsStages) {
+  TempDir dir("cli_snap_resume");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
+  const std::string args = "grow --N 5 --seed 4 --set output.snapshots=true --quiet ";
+  CommandResult r = run_dustagg(args + "--out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg(args + "--stop-after 0 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  ASSERT_TRUE(fs::exists(out + ".partial.stages"));
+  const std::string stages = read_bytes(out + ".partial.stages");
+  r = run_dustagg(args + "--resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+  EXPECT_EQ(read_bytes(out + ".stages.txt"), read_bytes(ref + ".stages.txt")) << "resumed stages differ";
+  EXPECT_FALSE(fs::exists(out + ".partial.stages"));
+
+  // the same checkpoint without its stages
+  fs::remove(out);
+  r = run_dustagg(args + "--stop-after 0 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  fs::remove(out + ".partial.stages");
+  r = run_dustagg(args + "--resume --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("--resume"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stages"), std::string::npos) << r.out;
+  // and with stages of another growth: the last stage is not the state
+  {
+    std::ofstream f(out + ".partial.stages");
+    f << stages.substr(0, stages.find("\n2 ")) << "\n";  // stage 1 only: fewer stages than projectiles
+  }
+  r = run_dustagg(args + "--resume --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("torn"), std::string::npos) << r.out;
+}
+
 TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
   TempDir dir("cli_lib_mix");
   const std::string lib = dir.file("lib");
