@@ -27,6 +27,7 @@ struct LibraryArgs {
   std::string dir, config_file;
   std::vector<std::string> sets;
   long count = 30, size = 300;
+  long only = 0;  // grow aggregate `only` alone (1..count); 0: all
   std::string seed, t;
   bool quiet = false;
   std::optional<double> stop_after;
@@ -35,6 +36,9 @@ struct LibraryArgs {
 void run(const LibraryArgs& a) {
   if (a.count < 1) throw ConfigError("--count", std::to_string(a.count), "must be >= 1");
   if (a.size < 1) throw ConfigError("--size", std::to_string(a.size), "must be >= 1");
+  if (a.only < 0 || a.only > a.count)
+    throw ConfigError("--only", std::to_string(a.only), "must be an aggregate number from 1 to --count " +
+                                                            std::to_string(a.count));
   Config cfg = a.config_file.empty() ? Config{} : Config::from_file(a.config_file);
   cfg.set("growth.N=" + std::to_string(a.size));
   cfg.set("growth.M=1");
@@ -70,6 +74,7 @@ void run(const LibraryArgs& a) {
   if (a.stop_after) stop = GrowthRunOptions::StopAfter{*a.stop_after, std::chrono::steady_clock::now()};
   const std::uint64_t base_seed = g.plan.seed;
   for (long k = 0; k < a.count; ++k) {
+    if (a.only != 0 && k + 1 != a.only) continue;
     const std::string path = io::library_aggregate_path(a.dir, static_cast<std::size_t>(k));
     if (fs::exists(path)) {
       if (!a.quiet) std::fprintf(stderr, "[library] %s exists, kept\n", path.c_str());
@@ -120,6 +125,9 @@ void add_library_command(CLI::App& app) {
   sub->add_option("--seed", a->seed, "base seed (growth.seed)");
   sub->add_option("--T", a->t, "temperature [K] (growth.T)");
   sub->add_option("--set", a->sets, "override any key");
+  sub->add_option("--only", a->only,
+                  "grow aggregate K alone (1..count; its own seed, so the library is the same), e.g. one per "
+                  "task of an array job into the same DIR");
   add_stop_after_option(sub, a->stop_after);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 #include <stdexcept>
+#include <string>
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -11,7 +12,10 @@
 namespace dustagg::io {
 
 void write_file_atomically(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp";
+  char host[256] = "host";
+  if (::gethostname(host, sizeof host) != 0) std::snprintf(host, sizeof host, "host");
+  host[sizeof host - 1] = '\0';
+  const std::string tmp = path + ".tmp." + host + "." + std::to_string(::getpid());
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
   std::size_t done = 0;

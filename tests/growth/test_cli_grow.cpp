@@ -591,6 +591,28 @@ TEST(CliGrow, LibraryStoppedPartwayResumesTheAggregateInProgress) {
   }
 }
 
+// --only K grows aggregate K alone with its own seed: aggregates grown one by
+// one (as array tasks would) make the library of one run, byte for byte.
+TEST(CliGrow, LibraryAggregatesGrownOneByOneMakeTheSameLibrary) {
+  TempDir dir("cli_lib_only");
+  const std::string ref = dir.file("ref"), lib = dir.file("lib");
+  CommandResult r = run_dustagg("library " + ref + " --count 2 --size 3 --seed 5 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("library " + lib + " --count 2 --size 3 --seed 5 --quiet --only 2");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_FALSE(fs::exists(io::library_aggregate_path(lib, 0))) << "--only 2 grew aggregate 1 too";
+  EXPECT_EQ(read_bytes(io::library_aggregate_path(lib, 1)), read_bytes(io::library_aggregate_path(ref, 1)));
+  r = run_dustagg("library " + lib + " --count 2 --size 3 --seed 5 --quiet --only 1");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_EQ(read_bytes(io::library_aggregate_path(lib, k)), read_bytes(io::library_aggregate_path(ref, k)));
+  EXPECT_EQ(read_bytes(lib + "/library.json"), read_bytes(ref + "/library.json"));
+
+  r = run_dustagg("library " + lib + " --count 2 --size 3 --seed 5 --quiet --only 3");
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("--only"), std::string::npos) << r.out;
+}
+
 // `grow` that keeps every stage (output.snapshots) resumes too, and a
 // checkpoint without its stages is refused, naming --resume.
 TEST(CliGrow, GrowthKeepingEveryStageResumesWithItsStages) {

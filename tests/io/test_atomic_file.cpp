@@ -1,0 +1,90 @@
+// Atomic file writes (io/atomic_file.hpp): the file is always whole, no
+// temporary file is left, and processes writing the same path at once (array
+// tasks on one library directory) neither fail nor mix their contents.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "io/atomic_file.hpp"
+
+namespace dustagg {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string read_all(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+struct Dir {
+  fs::path path = fs::temp_directory_path() / ("dustagg_atomic_" + std::to_string(::getpid()));
+  Dir() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~Dir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(path), {})); }
+};
+
+TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
+  Dir d;
+  const std::string f = (d.path / "a.json").string();
+  io::write_file_atomically(f, "first\n");
+  EXPECT_EQ(read_all(f), "first\n");
+  io::write_file_atomically(f, "second, longer\n");
+  EXPECT_EQ(read_all(f), "second, longer\n");
+  EXPECT_EQ(d.entries(), 1u) << "a temporary file was left";
+}
+
+// Four processes write the same path 50 times each, each its own 256 KiB
+// pattern: every write must succeed and the file must end as one whole
+// pattern. With one shared temporary name, writers truncate and rename each
+// other's temporary file (rename then fails, or a mixed file is renamed in).
+TEST(AtomicFile, ConcurrentWritersOfOnePathNeitherFailNorMix) {
+  Dir d;
+  const std::string f = (d.path / "library.json").string();
+  const int writers = 4;
+  std::vector<std::string> content;
+  for (int w = 0; w < writers; ++w) content.emplace_back(std::size_t{256} << 10, static_cast<char>('a' + w));
+  std::vector<pid_t> pids;
+  for (int w = 0; w < writers; ++w) {
+    const pid_t pid = ::fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      int rc = 0;
+      try {
+        for (int i = 0; i < 50; ++i) io::write_file_atomically(f, content[w]);
+      } catch (...) {
+        rc = 1;
+      }
+      ::_exit(rc);
+    }
+    pids.push_back(pid);
+  }
+  for (const pid_t pid : pids) {
+    int status = 0;
+    ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a writer failed";
+  }
+  const std::string got = read_all(f);
+  bool whole = false;
+  for (const auto& c : content) whole = whole || got == c;
+  EXPECT_TRUE(whole) << "the file is not one writer's content (" << got.size() << " bytes)";
+  EXPECT_EQ(d.entries(), 1u) << "a temporary file was left";
+}
+
+}  // namespace
+}  // namespace dustagg
