@@ -207,7 +207,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
         std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index,
                      plan.C - 1, st.aggregate.size(), r.misses, wall);
       } else {
-        const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);  // only collisions take steps
+        // only collisions take steps
+        const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);
         std::fprintf(stderr,
                      "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
                      opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
