@@ -1,5 +1,4 @@
 // `dustagg grow [CONFIG.toml]`: grows one aggregate (SPEC sections 5-6).
-#include <chrono>
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -44,7 +43,7 @@ void run(const GrowArgs& a) {
   opt.quiet = a.quiet;
   opt.resume = a.resume;
   opt.extend = a.extend;
-  if (a.stop_after) opt.stop_after = GrowthRunOptions::StopAfter{*a.stop_after, std::chrono::steady_clock::now()};
+  opt.stop_after = GrowthRunOptions::StopAfter::from_now(a.stop_after);
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
   if (!a.quiet)

@@ -1,6 +1,5 @@
 // `dustagg library DIR [CONFIG.toml]`: grows the fragment library (SPEC
 // section 5): K aggregates one monomer at a time, every stage kept.
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -70,8 +69,7 @@ void run(const LibraryArgs& a) {
   }
   io::write_file_atomically(meta_path, meta.dump(2) + "\n");
 
-  std::optional<GrowthRunOptions::StopAfter> stop;
-  if (a.stop_after) stop = GrowthRunOptions::StopAfter{*a.stop_after, std::chrono::steady_clock::now()};
+  const auto stop = GrowthRunOptions::StopAfter::from_now(a.stop_after);  // counted from the command's start
   const std::uint64_t base_seed = g.plan.seed;
   for (long k = 0; k < a.count; ++k) {
     if (a.only != 0 && k + 1 != a.only) continue;

@@ -1,6 +1,5 @@
 #include "cli/growth_run.hpp"
 
-#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -147,9 +146,7 @@ LibraryAggregate checkpointed_stages(const std::string& from, const std::string&
                           " projectiles) disagree: it was torn by a crash; remove it and start again");
   a.stages.resize(st.projectiles_used);
   const Projectile& last = a.stages.back();
-  if (last.size() != st.aggregate.size() ||
-      !std::equal(last.pos.begin(), last.pos.end(), st.aggregate.pos.begin(),
-                  [](const Vec3& p, const Vec3& q) { return p.x == q.x && p.y == q.y && p.z == q.z; }))
+  if (last.pos != st.aggregate.pos)
     throw ConfigError(key, "\"" + from + "\"",
                       "its last stage in " + stages_path +
                           " is not its state: it was torn by a crash; remove it and start again");

@@ -31,6 +31,11 @@ struct GrowthRunOptions {
   struct StopAfter {
     double seconds = 0.0;
     std::chrono::steady_clock::time_point since;
+    // The option's value counted from now (nothing if it was not given).
+    static std::optional<StopAfter> from_now(std::optional<double> seconds) {
+      if (!seconds) return std::nullopt;
+      return StopAfter{*seconds, std::chrono::steady_clock::now()};
+    }
   };
   std::optional<StopAfter> stop_after;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
