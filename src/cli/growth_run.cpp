@@ -207,10 +207,10 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
         // only collisions take steps
         const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);
         std::fprintf(stderr,
-                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %.0f s\n",
+                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %s\n",
                      opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
                      static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
-                     r.contacts, wall, eta);
+                     r.contacts, wall, readable_duration(eta).c_str());
       }
     }
     if (!opt.stop_after || st.projectiles_used >= plan.C) return;

@@ -13,7 +13,9 @@
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <span>
+#include <string>
 
 #include "growth/collision.hpp"
 
@@ -41,6 +43,17 @@ inline double remaining_seconds(std::span<const CollisionRecord> records, std::s
   double left = 0.0;
   for (std::uint32_t k = static_cast<std::uint32_t>(done) + 1; k < C; ++k) left += spheres(k);
   return steps * left * (wall_of_run / run_work);
+}
+
+// A duration for a person to read: seconds below 2 min, minutes below 2 h,
+// hours below 2 days, then days ("2.2 d" reads better than "186709 s").
+inline std::string readable_duration(double seconds) {
+  char buf[32];
+  if (seconds < 120.0) std::snprintf(buf, sizeof buf, "%.0f s", seconds);
+  else if (seconds < 7200.0) std::snprintf(buf, sizeof buf, "%.0f min", seconds / 60.0);
+  else if (seconds < 172800.0) std::snprintf(buf, sizeof buf, "%.1f h", seconds / 3600.0);
+  else std::snprintf(buf, sizeof buf, "%.1f d", seconds / 86400.0);
+  return buf;
 }
 
 }  // namespace dustagg

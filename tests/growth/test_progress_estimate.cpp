@@ -49,5 +49,16 @@ TEST(ProgressEstimate, NothingToGoOnOrNothingLeftIsZero) {
   EXPECT_EQ(remaining_seconds(records({0}), 0, 1, 10, 1.0), 0.0);  // no steps (cannot happen; no division by zero)
 }
 
+TEST(ProgressEstimate, DurationsReadInTheUnitThatSuitsThem) {
+  EXPECT_EQ(readable_duration(0.0), "0 s");
+  EXPECT_EQ(readable_duration(119.0), "119 s");
+  EXPECT_EQ(readable_duration(120.0), "2 min");
+  EXPECT_EQ(readable_duration(1830.0), "30 min");
+  EXPECT_EQ(readable_duration(7200.0), "2.0 h");
+  EXPECT_EQ(readable_duration(45000.0), "12.5 h");
+  EXPECT_EQ(readable_duration(172800.0), "2.0 d");
+  EXPECT_EQ(readable_duration(186709.0), "2.2 d");
+}
+
 }  // namespace
 }  // namespace dustagg
