@@ -12,6 +12,11 @@ collisions, total steps, mean and median steps per collision, collisions that ra
 (sum over collisions of N x steps / CPU time, or / wall time for files that
 predate cpu_time_s).
 
+Each run that gets a growth further appends a line to FILE.pieces.tsv (N at
+its stop, the growth's CPU time so far, when, the binary and the host; the
+file starts with where the growth started), from which
+`scripts/growth_pieces.py FILE` tables the cost of a growth run in pieces.
+
 Aggregates grown elsewhere (e.g. the aggregates of a fragment library, which
 are grown the same way) are summarised with `--files A.txt B.txt ...`.
 
@@ -20,8 +25,10 @@ Example (the recorded benchmark, results/growth_benchmark.md):
   scripts/growth_benchmark.py --files lib/aggregate_001.txt
 """
 import argparse
+import datetime
 import json
 import os
+import platform
 import re
 import shlex
 import subprocess
@@ -43,6 +50,50 @@ def largest_finished_below(out, n, seed):
     return os.path.join(out, f"N{max(below)}_seed{seed}.txt") if below else None
 
 
+def growth_state(path):
+    """(projectiles used, CPU time so far) of the growth into path: its checkpoint, or the finished file."""
+    for f in (path + ".partial.json", path + ".json"):
+        if os.path.exists(f):
+            with open(f) as fh:
+                j = json.load(fh)
+            return j["projectiles_used"], j.get("cpu_time_s")
+    return None
+
+
+def host_name():
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("model name"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def record_piece(path, start, started, binary, note):
+    """Append this run's piece to path.pieces.tsv if it got the growth further (read by growth_pieces.py)."""
+    end = growth_state(path)
+    if end is None or end[1] is None or start[1] is None or end[0] <= start[0]:
+        return
+    pieces = path + ".pieces.tsv"
+    utc = datetime.timezone.utc
+    now = datetime.datetime.now(utc)
+    lines = []
+    if not os.path.exists(pieces):
+        lines += ["# The pieces of a growth, one line per run that got it further: N at its stop, the sidecar's\n",
+                  "# cpu_time_s there [s] (CPU of the growth so far), and when and where it ran. The first line is\n",
+                  "# where the growth started. Written by scripts/growth_benchmark.py, read by scripts/growth_pieces.py.\n",
+                  "# N\tcpu_so_far_s\trun\n", f"{start[0]}\t{start[1]:.1f}\tstart\n"]
+    when = f"{started:%Y-%m-%d %H:%M}-{now:%H:%M} UTC" if started.date() == now.date() else \
+        f"{started:%Y-%m-%d %H:%M}-{now:%Y-%m-%d %H:%M} UTC"
+    version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
+    what = f"{when}, {version} ({os.path.abspath(binary)}), {host_name()}" + (f", {note}" if note else "")
+    lines.append(f"{end[0]}\t{end[1]:.1f}\t{what}\n")
+    with open(pieces, "a") as f:
+        f.writelines(lines)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--sizes", type=int, nargs="+", default=[30, 100, 300])
@@ -55,6 +106,7 @@ def main():
     ap.add_argument("--stop-after", type=float, metavar="SECONDS",
                     help="pass to dustagg grow: stop after the first collision that ends past SECONDS of wall time, "
                          "checkpoint kept; this script then exits with status 3 (run it again to go on)")
+    ap.add_argument("--piece-note", default="", help="added to this run's line in FILE.pieces.tsv (e.g. the build)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
     args = ap.parse_args()
     if not args.files and not args.out:
@@ -76,7 +128,12 @@ def main():
                 cmd += ["--extend", smaller]
             if args.stop_after is not None:
                 cmd += ["--stop-after", repr(args.stop_after)]
-            rc = subprocess.run(cmd).returncode
+            start = growth_state(path) or (growth_state(smaller) if smaller else None) or (1, 0.0)
+            started = datetime.datetime.now(datetime.timezone.utc)
+            try:
+                rc = subprocess.run(cmd).returncode
+            finally:  # also on Ctrl-C: what the checkpoint holds is this run's piece
+                record_piece(path, start, started, args.binary, args.piece_note)
             if rc == 3:  # stopped by --stop-after, checkpoint kept
                 print(f"growth_benchmark: N = {n} stopped (--stop-after); run the same command again to go on",
                       file=sys.stderr)

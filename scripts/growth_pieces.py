@@ -6,7 +6,8 @@ sessions), each resumed from the last one's checkpoint. The sidecar keeps
 every collision's record but only the CPU time of the growth so far; the
 pieces file (FILE.pieces.tsv, one line per piece: N at its stop, the
 sidecar's cpu_time_s there, and when and where it ran; the first line is
-where the growth starts) keeps the CPU time at each stop. This script prints
+where the growth starts; scripts/growth_benchmark.py appends a line after
+each run) keeps the CPU time at each stop. This script prints
 a markdown table of the pieces (collisions, CPU, steps per collision, how
 many ran to the cap, mean simulated time and impact speed, particle-steps
 per second, CPU per sphere in motion) and the extrapolation to N at the CPU
@@ -96,6 +97,10 @@ def main():
         row(what, n0, cpu0, n1, cpu1, f"{cpu1:.0f}")
     (n_start, cpu_start, _), (n_end, cpu_end, _) = pieces[0], pieces[-1]
     rate = row("**all pieces**", n_start, cpu_start, n_end, cpu_end, f"**{cpu_end:.0f}**")
+    if n_end >= target:
+        print(f"\nFinished at N = {n_end}: {cpu_end:.0f} s of CPU ({cpu_end / 86400:.2f} days), {rate:.2f} s per "
+              f"sphere in motion over collisions {n_start}-{n_end - 1}.")
+        return 0
     left = rate * sum(k + 1 for k in range(n_end, target))
     print(f"\nAt N = {n_end}: {cpu_end:.0f} s of CPU ({cpu_end / 86400:.2f} days). At the {rate:.2f} s of CPU per "
           f"sphere in motion of collisions {n_start}-{n_end - 1}, the {target - n_end} collisions to N = {target} "
