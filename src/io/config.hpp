@@ -38,6 +38,8 @@ class Config {
   // used (given or default), as a TOML table. Written into metadata.
   const toml::table& resolved() const { return resolved_; }
   const std::string& source() const { return source_; }
+  // Every key asked for so far, given or not (the keys a reader knows).
+  const std::set<std::string, std::less<>>& asked() const { return asked_; }
 
  private:
   const toml::node* find(const std::string& key) const;

@@ -573,7 +573,9 @@ TEST(CliGrow, LibraryStoppedPartwayResumesTheAggregateInProgress) {
     if (r.rc == 0) break;
     ASSERT_EQ(r.rc, 3) << r.out;
     ++stops;
-    if (stops > 1) EXPECT_NE(r.out.find("resuming from"), std::string::npos) << r.out;
+    if (stops > 1) {
+      EXPECT_NE(r.out.find("resuming from"), std::string::npos) << r.out;
+    }
     const std::string partial = (stops <= 2 ? io::library_aggregate_path(lib, 0) : io::library_aggregate_path(lib, 1)) +
                                 ".final.partial";
     ASSERT_TRUE(fs::exists(partial + ".stages")) << r.out;
