@@ -77,8 +77,7 @@ def record_piece(path, start, started, binary, note):
     if end is None or end[1] is None or start[1] is None or end[0] <= start[0]:
         return
     pieces = path + ".pieces.tsv"
-    utc = datetime.timezone.utc
-    now = datetime.datetime.now(utc)
+    now = datetime.datetime.now(datetime.timezone.utc)
     lines = []
     if not os.path.exists(pieces):
         lines += ["# The pieces of a growth, one line per run that got it further: N at its stop, the sidecar's\n",
