@@ -5,6 +5,8 @@
 // this keeps it true when a key or a default changes.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <regex>
@@ -76,10 +78,6 @@ std::vector<std::string> defaults_per_key(const Row& r) {
   return std::vector<std::string>(r.keys.size(), r.default_text);
 }
 
-const toml::node* resolved_node(const toml::table& t, const std::string& key) {
-  return t.at_path(key).node();
-}
-
 TEST(ReadmeKeys, TheKeyTableMatchesTheReaders) {
   Config cfg;
   io::read_growth_config(cfg);
@@ -94,7 +92,7 @@ TEST(ReadmeKeys, TheKeyTableMatchesTheReaders) {
   for (const auto& key : asked) EXPECT_TRUE(documented.count(key)) << key << " is read but not in the README's table";
   for (const auto& [key, text] : documented) {
     EXPECT_TRUE(asked.count(key)) << key << " is in the README's table but no reader asks for it";
-    const toml::node* n = resolved_node(cfg.resolved(), key);
+    const toml::node* n = cfg.resolved().at_path(key).node();
     if (!n) continue;  // a key without a default value (optional)
     if (text == "true" || text == "false") {
       ASSERT_TRUE(n->is_boolean()) << key;
