@@ -98,11 +98,13 @@ void run(const LibraryArgs& a) {
       meta_k = nlohmann::ordered_json::parse(in);
     }
     auto stage_metrics = nlohmann::ordered_json::array();
-    for (const Projectile& st : r.stages.stages) {
+    for (std::size_t m = 0; m + 1 < r.stages.stages.size(); ++m) {
+      const Projectile& st = r.stages.stages[m];
       SphereStore s;
       for (std::size_t i = 0; i < st.size(); ++i) s.add(st.pos[i], st.radius[i], g.engine.density);
       stage_metrics.push_back(io::metrics_json(s, g.engine.density));
     }
+    stage_metrics.push_back(meta_k.at("metrics"));  // the last stage is the final state, measured by run_growth
     meta_k["stage_metrics"] = std::move(stage_metrics);  // [M - 1]: the stage of M monomers
     io::write_file_atomically(path + ".json", meta_k.dump(2) + "\n");
     io::write_library_stages(path, r.stages, g.engine.density);

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <optional>
@@ -522,12 +523,28 @@ TEST(CliGrow, LibraryThenFragmentGrowth) {
   }
   EXPECT_NE(L.aggregates[0].stages[2].radius, L.aggregates[1].stages[2].radius) << "both aggregates identical";
   // every stage's structure metrics are in the aggregate's sidecar, those of
-  // the stage's own spheres: stage 1 is one sphere (a_eff = its radius, P_abc
-  // = 0 in the solid convention), and the last stage's equal the final state's
+  // the stage's own spheres as the stage file holds them: stage 1 is one
+  // sphere (a_eff = its radius, P_abc = 0 in the solid convention), and the
+  // last stage's equal the final state's
   for (std::size_t k = 0; k < 2; ++k) {
     const nlohmann::json j = read_json(io::library_aggregate_path(lib, k) + ".json");
     ASSERT_EQ(j["stage_metrics"].size(), 3u);
-    for (std::size_t m = 0; m < 3; ++m) EXPECT_EQ(j["stage_metrics"][m]["N"], m + 1);
+    for (std::size_t m = 0; m < 3; ++m) {
+      EXPECT_EQ(j["stage_metrics"][m]["N"], m + 1);
+      const Projectile& stage = L.aggregates[k].stages[m];
+      SphereStore s;
+      for (std::size_t i = 0; i <= m; ++i) s.add(stage.pos[i], stage.radius[i], 2.25);
+      const nlohmann::json expected = io::metrics_json(s, 2.25);
+      for (const char* key : {"R_g", "P_abc", "P_KBM", "A"}) {
+        if (expected.at(key).is_null()) {  // undefined for this stage (NaN)
+          EXPECT_TRUE(j["stage_metrics"][m].at(key).is_null()) << "stage " << m + 1 << ", " << key;
+          continue;
+        }
+        const double e = expected.at(key).get<double>();
+        EXPECT_NEAR(j["stage_metrics"][m].at(key).get<double>(), e, 1e-12 * std::abs(e) + 1e-15)
+            << "stage " << m + 1 << ", " << key;
+      }
+    }
     EXPECT_NEAR(j["stage_metrics"][0]["a_eff"].get<double>(), L.aggregates[k].stages[0].radius[0], 1e-12 * 1e-5);
     EXPECT_NEAR(j["stage_metrics"][0]["P_abc"].get<double>(), 0.0, 1e-9);
     EXPECT_EQ(j["stage_metrics"][2], j["metrics"]);
