@@ -204,13 +204,20 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
         std::fprintf(stderr, "%s %u/%u N=%zu stuck (misses %u) wall %.1f s\n", opt.label.c_str(), r.index,
                      plan.C - 1, st.aggregate.size(), r.misses, wall);
       } else {
-        // only collisions take steps
+        // only collisions take steps; with the settle criterion also the
+        // time left if the collisions to come all ran to the cap
         const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);
+        std::string cap;
+        if (!g.collision.fixed_duration)
+          cap = " (" +
+                readable_duration(remaining_seconds_at_cap(st.records, first_record, plan.M, plan.C, wall,
+                                                           g.collision.max_time)) +
+                " at the cap)";
         std::fprintf(stderr,
-                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %s\n",
+                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %s%s\n",
                      opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
                      static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
-                     r.contacts, wall, readable_duration(eta).c_str());
+                     r.contacts, wall, readable_duration(eta).c_str(), cap.c_str());
       }
     }
     if (!opt.stop_after || st.projectiles_used >= plan.C) return;

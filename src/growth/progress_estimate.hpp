@@ -21,6 +21,29 @@
 
 namespace dustagg {
 
+namespace detail {
+// Wall time per particle-step of this run (collisions first_of_run + 1 ...
+// of records), or 0 where there is nothing to go on: no collision in this run
+// yet, no time measured, or nothing left of C.
+inline double seconds_per_particle_step(std::span<const CollisionRecord> records, std::size_t first_of_run,
+                                        std::uint32_t M, std::uint32_t C, double wall_of_run) {
+  const std::size_t done = records.size();
+  if (done <= first_of_run || !(wall_of_run > 0.0) || done + 1 >= C) return 0.0;
+  double run_work = 0.0;  // particle-steps of this run
+  for (std::size_t k = first_of_run; k < done; ++k)
+    run_work += static_cast<double>(records[k].steps) * (records[k].index + 1.0) * M;
+  return run_work > 0.0 ? wall_of_run / run_work : 0.0;
+}
+
+// Spheres in motion summed over the collisions still to come
+// (k = done + 1 ... C - 1, collision k moving (k + 1) M spheres).
+inline double spheres_left(std::size_t done, std::uint32_t M, std::uint32_t C) {
+  double left = 0.0;
+  for (std::size_t k = done + 1; k < C; ++k) left += (k + 1.0) * M;
+  return left;
+}
+}  // namespace detail
+
 // records: every collision of the growth so far (records[k - 1] is collision
 // k); first_of_run: how many of them were done before this run started;
 // wall_of_run: this run's wall time so far [s]; M monomers per projectile,
@@ -28,21 +51,36 @@ namespace dustagg {
 // collision in this run yet) or nothing left.
 inline double remaining_seconds(std::span<const CollisionRecord> records, std::size_t first_of_run, std::uint32_t M,
                                 std::uint32_t C, double wall_of_run, std::size_t window = 20) {
+  const double pace = detail::seconds_per_particle_step(records, first_of_run, M, C, wall_of_run);
+  if (pace == 0.0 || window == 0) return 0.0;
   const std::size_t done = records.size();
-  if (done <= first_of_run || !(wall_of_run > 0.0) || done + 1 >= C || window == 0) return 0.0;
-  const auto spheres = [M](std::uint32_t k) { return static_cast<double>(k + 1) * M; };
-  double run_work = 0.0;  // particle-steps of this run
-  for (std::size_t k = first_of_run; k < done; ++k)
-    run_work += static_cast<double>(records[k].steps) * spheres(records[k].index);
-  if (!(run_work > 0.0)) return 0.0;
   const std::size_t n = std::min(window, done);
   double steps = 0.0;
   for (std::size_t k = done - n; k < done; ++k) steps += static_cast<double>(records[k].steps);
   steps /= static_cast<double>(n);
-  // collisions k = done + 1 ... C - 1 are still to come
-  double left = 0.0;
-  for (std::uint32_t k = static_cast<std::uint32_t>(done) + 1; k < C; ++k) left += spheres(k);
-  return steps * left * (wall_of_run / run_work);
+  return steps * detail::spheres_left(done, M, C) * pace;
+}
+
+// The same if every collision still to come ran to the cap, max_time [s], at
+// the time steps of the last `window` collisions (steps = max_time times their
+// mean 1 / dt). Below N ~ 100 collisions settle early and their steps grow
+// with N, so remaining_seconds() runs low there, for a long growth by far
+// (from N = 10-50 of the N = 300 growths, 0.01-0.62 of the work that
+// followed); above, collisions run close to the cap, so this estimates the
+// rest of a long growth better (0.5-1.3 of it from N = 10-100), and for a
+// growth to N ~ 100 runs high (1.1-1.4): scripts/eta_backtest.py.
+inline double remaining_seconds_at_cap(std::span<const CollisionRecord> records, std::size_t first_of_run,
+                                       std::uint32_t M, std::uint32_t C, double wall_of_run, double max_time,
+                                       std::size_t window = 20) {
+  const double pace = detail::seconds_per_particle_step(records, first_of_run, M, C, wall_of_run);
+  if (pace == 0.0 || window == 0 || !(max_time > 0.0)) return 0.0;
+  const std::size_t done = records.size();
+  const std::size_t n = std::min(window, done);
+  double rate = 0.0;  // mean 1 / dt [1/s]
+  for (std::size_t k = done - n; k < done; ++k)
+    if (records[k].dt > 0.0) rate += 1.0 / records[k].dt;
+  rate /= static_cast<double>(n);
+  return max_time * rate * detail::spheres_left(done, M, C) * pace;
 }
 
 // A duration for a person to read: seconds below 2 min, minutes below 2 h,

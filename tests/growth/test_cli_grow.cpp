@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -84,6 +85,38 @@ TEST(CliGrow, SameSeedGivesBitIdenticalFilesOtherSeedDiffers) {
   const io::GrowthConfig g = config_of({"growth.N=6", "growth.seed=7"});
   const GrowthState st = grow(g.plan, g.engine, g.collision);
   EXPECT_EQ(io::format_aggregate(st.aggregate), bytes_a);
+}
+
+// One progress line per collision, ending in the estimated time left: with
+// the settle criterion also what it would be if every collision to come ran
+// to the cap (collision.max_time); with the fixed duration the two are one.
+TEST(CliGrow, ProgressLinesEndInTheTimeLeftAndWithTheSettleCriterionAtTheCap) {
+  TempDir dir("cli_progress");
+  const auto progress_lines = [](const std::string& out) {
+    std::vector<std::string> lines;
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("[grow seed", 0) == 0 && line.find(" N=") != std::string::npos) lines.push_back(line);
+    return lines;
+  };
+  CommandResult r = run_dustagg("grow --N 4 --seed 4 --out " + dir.file("a.txt"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  std::vector<std::string> lines = progress_lines(r.out);
+  ASSERT_EQ(lines.size(), 3u) << r.out;
+  for (const std::string& l : lines) {
+    EXPECT_NE(l.find(" eta "), std::string::npos) << l;
+    EXPECT_NE(l.find(" at the cap)"), std::string::npos) << l;
+  }
+  EXPECT_NE(lines.back().find("eta 0 s (0 s at the cap)"), std::string::npos) << lines.back();  // nothing left
+  r = run_dustagg("grow --N 3 --seed 4 --set 'collision.duration=\"fixed\"' --set collision.max_time=2e-5 --out " +
+                  dir.file("b.txt"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  lines = progress_lines(r.out);
+  ASSERT_EQ(lines.size(), 2u) << r.out;
+  for (const std::string& l : lines) {
+    EXPECT_NE(l.find(" eta "), std::string::npos) << l;
+    EXPECT_EQ(l.find("at the cap"), std::string::npos) << l;
+  }
 }
 
 // Derivation: the output text has 17 significant digits, which round-trips

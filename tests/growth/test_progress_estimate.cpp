@@ -49,6 +49,29 @@ TEST(ProgressEstimate, NothingToGoOnOrNothingLeftIsZero) {
   EXPECT_EQ(remaining_seconds(records({0}), 0, 1, 10, 1.0), 0.0);  // no steps (cannot happen; no division by zero)
 }
 
+TEST(ProgressEstimate, AtTheCapEveryCollisionLeftRunsMaxTimeAtTheRecentTimeSteps) {
+  // collisions 1-3 of C = 10 monomers, 1000 steps each in 0.9 s: 1e-4 s per
+  // particle-step; time steps 4e-6, 2e-6, 1e-6 s
+  auto r = records({1000, 1000, 1000});
+  r[0].dt = 4e-6;
+  r[1].dt = 2e-6;
+  r[2].dt = 1e-6;
+  // window 1: collisions 4-9 (45 spheres in motion) each 5e-3 s / 1e-6 s =
+  // 5000 steps: 5000 * 45 * 1e-4 = 22.5 s, whatever steps the settled ones took
+  EXPECT_NEAR(remaining_seconds_at_cap(r, 0, 1, 10, 0.9, 5e-3, 1), 22.5, 1e-12);
+  // window 2: mean 1 / dt = (5e5 + 1e6) / 2, 3750 steps each: 16.875 s
+  EXPECT_NEAR(remaining_seconds_at_cap(r, 0, 1, 10, 0.9, 5e-3, 2), 16.875, 1e-12);
+  // window 3 (and the default, longer than the growth): mean 1 / dt = 5.8333e5
+  EXPECT_NEAR(remaining_seconds_at_cap(r, 0, 1, 10, 0.9, 5e-3), 5e-3 * (1.75e6 / 3) * 45 * 1e-4, 1e-12);
+  // against the settled steps' estimate: the cap's steps over the mean steps
+  EXPECT_NEAR(remaining_seconds_at_cap(r, 0, 1, 10, 0.9, 5e-3, 1) / remaining_seconds(r, 0, 1, 10, 0.9, 1), 5.0,
+              1e-12);
+  // nothing to go on, nothing left, no cap
+  EXPECT_EQ(remaining_seconds_at_cap(r, 3, 1, 10, 0.9, 5e-3), 0.0);
+  EXPECT_EQ(remaining_seconds_at_cap(r, 0, 1, 4, 0.9, 5e-3), 0.0);
+  EXPECT_EQ(remaining_seconds_at_cap(r, 0, 1, 10, 0.9, 0.0), 0.0);
+}
+
 TEST(ProgressEstimate, DurationsReadInTheUnitThatSuitsThem) {
   EXPECT_EQ(readable_duration(0.0), "0 s");
   EXPECT_EQ(readable_duration(119.0), "119 s");
