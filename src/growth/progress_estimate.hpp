@@ -9,7 +9,8 @@
 // resumed one's earlier collisions included. Steps per collision are heavy
 // tailed (a few run to the cap), so one such collision moves the estimate by
 // about 1/window of itself instead of setting it, as it would if only this
-// run's few collisions counted.
+// run's few collisions counted. A second estimate, for long growths, takes
+// the steps of each collision to come to be the cap's (remaining_seconds_at_cap).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
