@@ -36,12 +36,22 @@ inline double seconds_per_particle_step(std::span<const CollisionRecord> records
   return run_work > 0.0 ? wall_of_run / run_work : 0.0;
 }
 
-// Spheres in motion summed over the collisions still to come
-// (k = done + 1 ... C - 1, collision k moving (k + 1) M spheres).
-inline double spheres_left(std::size_t done, std::uint32_t M, std::uint32_t C) {
+// The time left at this run's pace if each collision still to come
+// (k = done + 1 ... C - 1, collision k moving (k + 1) M spheres) takes the
+// mean of steps_of(record) over the last `window` collisions.
+template <class StepsOf>
+double remaining(std::span<const CollisionRecord> records, std::size_t first_of_run, std::uint32_t M,
+                 std::uint32_t C, double wall_of_run, std::size_t window, StepsOf steps_of) {
+  const double pace = seconds_per_particle_step(records, first_of_run, M, C, wall_of_run);
+  if (pace == 0.0 || window == 0) return 0.0;
+  const std::size_t done = records.size();
+  const std::size_t n = std::min(window, done);
+  double steps = 0.0;
+  for (std::size_t k = done - n; k < done; ++k) steps += steps_of(records[k]);
+  steps /= static_cast<double>(n);
   double left = 0.0;
   for (std::size_t k = done + 1; k < C; ++k) left += (k + 1.0) * M;
-  return left;
+  return steps * left * pace;
 }
 }  // namespace detail
 
@@ -52,14 +62,8 @@ inline double spheres_left(std::size_t done, std::uint32_t M, std::uint32_t C) {
 // collision in this run yet) or nothing left.
 inline double remaining_seconds(std::span<const CollisionRecord> records, std::size_t first_of_run, std::uint32_t M,
                                 std::uint32_t C, double wall_of_run, std::size_t window = 20) {
-  const double pace = detail::seconds_per_particle_step(records, first_of_run, M, C, wall_of_run);
-  if (pace == 0.0 || window == 0) return 0.0;
-  const std::size_t done = records.size();
-  const std::size_t n = std::min(window, done);
-  double steps = 0.0;
-  for (std::size_t k = done - n; k < done; ++k) steps += static_cast<double>(records[k].steps);
-  steps /= static_cast<double>(n);
-  return steps * detail::spheres_left(done, M, C) * pace;
+  return detail::remaining(records, first_of_run, M, C, wall_of_run, window,
+                           [](const CollisionRecord& r) { return static_cast<double>(r.steps); });
 }
 
 // The same if every collision still to come ran to the cap, max_time [s], at
@@ -73,15 +77,10 @@ inline double remaining_seconds(std::span<const CollisionRecord> records, std::s
 inline double remaining_seconds_at_cap(std::span<const CollisionRecord> records, std::size_t first_of_run,
                                        std::uint32_t M, std::uint32_t C, double wall_of_run, double max_time,
                                        std::size_t window = 20) {
-  const double pace = detail::seconds_per_particle_step(records, first_of_run, M, C, wall_of_run);
-  if (pace == 0.0 || window == 0 || !(max_time > 0.0)) return 0.0;
-  const std::size_t done = records.size();
-  const std::size_t n = std::min(window, done);
-  double rate = 0.0;  // mean 1 / dt [1/s]
-  for (std::size_t k = done - n; k < done; ++k)
-    if (records[k].dt > 0.0) rate += 1.0 / records[k].dt;
-  rate /= static_cast<double>(n);
-  return max_time * rate * detail::spheres_left(done, M, C) * pace;
+  if (!(max_time > 0.0)) return 0.0;
+  return detail::remaining(records, first_of_run, M, C, wall_of_run, window, [max_time](const CollisionRecord& r) {
+    return r.dt > 0.0 ? max_time / r.dt : 0.0;
+  });
 }
 
 // A duration for a person to read: seconds below 2 min, minutes below 2 h,
