@@ -105,6 +105,9 @@ def main():
     ap.add_argument("--stop-after", type=float, metavar="SECONDS",
                     help="pass to dustagg grow: stop after the first collision that ends past SECONDS of wall time, "
                          "checkpoint kept; this script then exits with status 3 (run it again to go on)")
+    ap.add_argument("--stop-before", type=float, metavar="SECONDS",
+                    help="pass to dustagg grow: stop before a collision that, run to the cap, would end past SECONDS "
+                         "of wall time (the same exit)")
     ap.add_argument("--piece-note", default="", help="added to this run's line in FILE.pieces.tsv (e.g. the build)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
     args = ap.parse_args()
@@ -127,14 +130,17 @@ def main():
                 cmd += ["--extend", smaller]
             if args.stop_after is not None:
                 cmd += ["--stop-after", repr(args.stop_after)]
+            if args.stop_before is not None:
+                cmd += ["--stop-before", repr(args.stop_before)]
             start = growth_state(path) or (growth_state(smaller) if smaller else None) or (1, 0.0)
             started = datetime.datetime.now(datetime.timezone.utc)
             try:
                 rc = subprocess.run(cmd).returncode
             finally:  # also on Ctrl-C: what the checkpoint holds is this run's piece
                 record_piece(path, start, started, args.binary, args.piece_note)
-            if rc == 3:  # stopped by --stop-after, checkpoint kept
-                print(f"growth_benchmark: N = {n} stopped (--stop-after); run the same command again to go on",
+            if rc == 3:  # stopped by --stop-after or --stop-before, checkpoint kept
+                print(f"growth_benchmark: N = {n} stopped (--stop-after or --stop-before); run the same command "
+                      "again to go on",
                       file=sys.stderr)
                 sys.exit(3)
             if rc != 0:

@@ -7,7 +7,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/growth_run.hpp"
-#include "cli/stop_after_option.hpp"
+#include "cli/stop_options.hpp"
 #include "io/config.hpp"
 #include "io/json_util.hpp"
 
@@ -19,7 +19,7 @@ struct GrowArgs {
   std::vector<std::string> sets;
   std::string n, m, c, t, seed, mode, library, out, extend;
   bool resume = false, quiet = false;
-  std::optional<double> stop_after;
+  std::optional<double> stop_after, stop_before;
 };
 
 void run(const GrowArgs& a) {
@@ -43,7 +43,8 @@ void run(const GrowArgs& a) {
   opt.quiet = a.quiet;
   opt.resume = a.resume;
   opt.extend = a.extend;
-  opt.stop_after = GrowthRunOptions::StopAfter::from_now(a.stop_after);
+  opt.stop_after = GrowthRunOptions::TimeLimit::from_now(a.stop_after);
+  opt.stop_before = GrowthRunOptions::TimeLimit::from_now(a.stop_before);
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
   if (!a.quiet)
@@ -70,7 +71,7 @@ void add_grow_command(CLI::App& app) {
   sub->add_option("--extend", a->extend,
                   "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
                   "only growth.N, growth.C and output.path may differ from its configuration");
-  add_stop_after_option(sub, a->stop_after);
+  add_stop_options(sub, a->stop_after, a->stop_before);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

@@ -10,7 +10,7 @@
 
 #include "cli/commands.hpp"
 #include "cli/growth_run.hpp"
-#include "cli/stop_after_option.hpp"
+#include "cli/stop_options.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "io/atomic_file.hpp"
@@ -29,7 +29,7 @@ struct LibraryArgs {
   long only = 0;  // grow aggregate `only` alone (1..count); 0: all
   std::string seed, t;
   bool quiet = false;
-  std::optional<double> stop_after;
+  std::optional<double> stop_after, stop_before;
 };
 
 void run(const LibraryArgs& a) {
@@ -69,7 +69,9 @@ void run(const LibraryArgs& a) {
   }
   io::write_file_atomically(meta_path, meta.dump(2) + "\n");
 
-  const auto stop = GrowthRunOptions::StopAfter::from_now(a.stop_after);  // counted from the command's start
+  // both limits count from the command's start
+  const auto stop_after = GrowthRunOptions::TimeLimit::from_now(a.stop_after);
+  const auto stop_before = GrowthRunOptions::TimeLimit::from_now(a.stop_before);
   const std::uint64_t base_seed = g.plan.seed;
   for (long k = 0; k < a.count; ++k) {
     if (a.only != 0 && k + 1 != a.only) continue;
@@ -86,7 +88,8 @@ void run(const LibraryArgs& a) {
     opt.label = "[library " + std::to_string(k + 1) + "/" + std::to_string(a.count) + "]";
     opt.quiet = a.quiet;
     opt.resume = true;  // an aggregate that an interrupted run left partway goes on from its checkpoint
-    opt.stop_after = stop;
+    opt.stop_after = stop_after;
+    opt.stop_before = stop_before;
     opt.config = to_json(cfg.resolved());
     const GrowthRunResult r = run_growth(gk, opt, true);
     // the stage file is the library aggregate; its sidecar holds the final
@@ -128,7 +131,7 @@ void add_library_command(CLI::App& app) {
   sub->add_option("--only", a->only,
                   "grow aggregate K alone (1..count; its own seed, so the library is the same), e.g. one per "
                   "task of an array job into the same DIR");
-  add_stop_after_option(sub, a->stop_after);
+  add_stop_options(sub, a->stop_after, a->stop_before);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

@@ -220,14 +220,28 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                      r.contacts, wall, readable_duration(eta).c_str(), cap.c_str());
       }
     }
-    if (!opt.stop_after || st.projectiles_used >= plan.C) return;
-    const double used = std::chrono::duration<double>(clock::now() - opt.stop_after->since).count();
-    if (used >= opt.stop_after->seconds) {
-      char msg[128];
-      std::snprintf(msg, sizeof msg, "stopped (--stop-after %g s, %.1f s used) after %u of %u projectiles",
-                    opt.stop_after->seconds, used, st.projectiles_used, plan.C);
-      throw GrowthStopped(std::string(msg) + "; the checkpoint " + partial +
+    if (st.projectiles_used >= plan.C) return;
+    const auto stop = [&](const std::string& why) {
+      throw GrowthStopped("stopped (" + why + ") after " + std::to_string(st.projectiles_used) + " of " +
+                          std::to_string(plan.C) + " projectiles; the checkpoint " + partial +
                           " is kept: the same command continues it (dustagg grow with --resume)");
+    };
+    char msg[160];
+    if (opt.stop_after) {
+      const double used = std::chrono::duration<double>(clock::now() - opt.stop_after->since).count();
+      if (used >= opt.stop_after->seconds) {
+        std::snprintf(msg, sizeof msg, "--stop-after %g s, %.1f s used", opt.stop_after->seconds, used);
+        stop(msg);
+      }
+    }
+    if (opt.stop_before) {
+      const double used = std::chrono::duration<double>(clock::now() - opt.stop_before->since).count();
+      const double next = next_collision_seconds_at_cap(st.records, first_record, plan.M, wall, g.collision.max_time);
+      if (used + next > opt.stop_before->seconds) {
+        std::snprintf(msg, sizeof msg, "--stop-before %g s: %.1f s used, the next collision %.1f s at the cap",
+                      opt.stop_before->seconds, used, next);
+        stop(msg);
+      }
     }
   };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));

@@ -26,18 +26,23 @@ struct GrowthRunOptions {
   // result equals the growth to this N from scratch. An own checkpoint
   // (--resume) takes precedence.
   std::string extend;
-  // --stop-after: stop, checkpoint kept, after the first collision that ends
-  // with at least `seconds` of wall time used since `since` (the command's start).
-  struct StopAfter {
+  // A wall-time limit: `seconds` counted from `since` (the command's start).
+  struct TimeLimit {
     double seconds = 0.0;
     std::chrono::steady_clock::time_point since;
     // The option's value counted from now (nothing if it was not given).
-    static std::optional<StopAfter> from_now(std::optional<double> seconds) {
+    static std::optional<TimeLimit> from_now(std::optional<double> seconds) {
       if (!seconds) return std::nullopt;
-      return StopAfter{*seconds, std::chrono::steady_clock::now()};
+      return TimeLimit{*seconds, std::chrono::steady_clock::now()};
     }
   };
-  std::optional<StopAfter> stop_after;
+  // --stop-after: stop, checkpoint kept, after the first collision that ends
+  // with at least the limit's seconds used.
+  std::optional<TimeLimit> stop_after;
+  // --stop-before: stop, checkpoint kept, after a collision when the next one,
+  // run to collision.max_time at this run's pace and the recent time steps
+  // (next_collision_seconds_at_cap), would end past the limit.
+  std::optional<TimeLimit> stop_before;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };
 
@@ -47,7 +52,7 @@ struct GrowthRunResult {
   double wall_seconds = 0.0;
 };
 
-// Thrown when a run stops at --stop-after: its checkpoint is on disk and
+// Thrown when a run stops at --stop-after or --stop-before: its checkpoint is on disk and
 // --resume continues it (main exits with status 3).
 struct GrowthStopped : std::runtime_error {
   using std::runtime_error::runtime_error;

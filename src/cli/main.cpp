@@ -21,7 +21,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a bad command line is a configuration error (2)
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const dustagg::cli::GrowthStopped& e) {
     std::fprintf(stderr, "dustagg: %s\n", e.what());
     return 3;

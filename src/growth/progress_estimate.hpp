@@ -10,7 +10,8 @@
 // tailed (a few run to the cap), so one such collision moves the estimate by
 // about 1/window of itself instead of setting it, as it would if only this
 // run's few collisions counted. A second estimate, for long growths, takes
-// the steps of each collision to come to be the cap's (remaining_seconds_at_cap).
+// the steps of each collision to come to be the cap's (remaining_seconds_at_cap);
+// next_collision_seconds_at_cap is the next collision's alone (--stop-before).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -81,6 +82,18 @@ inline double remaining_seconds_at_cap(std::span<const CollisionRecord> records,
   return detail::remaining(records, first_of_run, M, C, wall_of_run, window, [max_time](const CollisionRecord& r) {
     return r.dt > 0.0 ? max_time / r.dt : 0.0;
   });
+}
+
+// The wall time of the next collision alone if it ran to the cap: what
+// --stop-before weighs against the time left. Records, first_of_run, M,
+// wall_of_run, max_time and window as above; 0 before this run's first
+// collision (nothing to go on).
+inline double next_collision_seconds_at_cap(std::span<const CollisionRecord> records, std::size_t first_of_run,
+                                            std::uint32_t M, double wall_of_run, double max_time,
+                                            std::size_t window = 20) {
+  // a growth of C = done + 2 projectiles has the next collision left, alone
+  const auto c_next = static_cast<std::uint32_t>(records.size() + 2);
+  return remaining_seconds_at_cap(records, first_of_run, M, c_next, wall_of_run, max_time, window);
 }
 
 // A duration for a person to read: seconds below 2 min, minutes below 2 h,

@@ -268,22 +268,24 @@ TEST(CliGrow, ResumeFromACheckpointEqualsTheUninterruptedRun) {
   EXPECT_NE(r.out.find("growth.seed is 12 here, 11 in the checkpoint"), std::string::npos) << r.out;
 }
 
-// --stop-after 0 stops after every collision of a run, checkpoint kept, with
-// exit status 3; resuming again and again must give the uninterrupted file
-// byte for byte (every draw is keyed by seed and projectile), after exactly
-// C - 2 stops (the last collision finishes the growth instead).
-TEST(CliGrow, StopAfterKeepsTheCheckpointAndResumesToTheSameFile) {
-  TempDir dir("cli_stop_after");
+// A wall-time limit of 0 stops after every collision of a run (the first
+// collision of a run always runs), checkpoint kept, with exit status 3;
+// resuming again and again must give the uninterrupted file byte for byte
+// (every draw is keyed by seed and projectile), after exactly C - 2 stops
+// (the last collision finishes the growth instead).
+void expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file(const std::string& option) {
+  TempDir dir("cli" + option);
   const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
   CommandResult r = run_dustagg("grow --N 6 --seed 11 --quiet --out " + ref);
   ASSERT_EQ(r.rc, 0) << r.out;
 
   int stops = 0;
   for (int run = 0; run < 10; ++run) {
-    r = run_dustagg("grow --N 6 --seed 11 --stop-after 0 --resume --out " + out);
+    r = run_dustagg("grow --N 6 --seed 11 " + option + " 0 --resume --out " + out);
     if (r.rc == 0) break;
     ASSERT_EQ(r.rc, 3) << r.out;
     ++stops;
+    EXPECT_NE(r.out.find("stopped (" + option + " 0 s"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("after " + std::to_string(stops + 1) + " of 6 projectiles"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("--resume"), std::string::npos) << r.out;
     ASSERT_TRUE(fs::exists(out + ".partial")) << "no checkpoint kept";
@@ -297,13 +299,44 @@ TEST(CliGrow, StopAfterKeepsTheCheckpointAndResumesToTheSameFile) {
 
   // a limit that is never reached changes nothing
   fs::remove(out);
-  r = run_dustagg("grow --N 6 --seed 11 --quiet --stop-after 1e6 --out " + out);
+  r = run_dustagg("grow --N 6 --seed 11 --quiet " + option + " 1e6 --out " + out);
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(read_bytes(out), read_bytes(ref));
 
-  r = run_dustagg("grow --N 6 --seed 11 --quiet --stop-after -1 --out " + out);
-  EXPECT_NE(r.rc, 0);
-  EXPECT_NE(r.out.find("--stop-after"), std::string::npos) << r.out;
+  r = run_dustagg("grow --N 6 --seed 11 --quiet " + option + " -1 --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find(option), std::string::npos) << r.out;
+}
+
+TEST(CliGrow, StopAfterKeepsTheCheckpointAndResumesToTheSameFile) {
+  expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file("--stop-after");
+}
+
+// --stop-before weighs the next collision at the cap
+// (next_collision_seconds_at_cap, tested in test_progress_estimate.cpp)
+// against the time left; with 0 left every collision after a run's first stops it.
+TEST(CliGrow, StopBeforeKeepsTheCheckpointAndResumesToTheSameFile) {
+  expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file("--stop-before");
+}
+
+// The estimate decides: with a cap of 1 s (collisions at N = 2-4 settle
+// after ~1e-5 s, ~0.1 s of wall time) the next collision at the cap is ~1e8
+// steps, hours, so 1000 s stop the run after its first collision, while at
+// the default 5e-4 s (seconds) the same 1000 s let it finish.
+TEST(CliGrow, StopBeforeWeighsTheNextCollisionAtTheCap) {
+  TempDir dir("cli_stop_before_cap");
+  const std::string out = dir.file("s.txt");
+  CommandResult r =
+      run_dustagg("grow --N 4 --seed 11 --set collision.max_time=1 --stop-before 1000 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("after 2 of 4 projectiles"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("s at the cap) after"), std::string::npos) << r.out;
+  EXPECT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), 2);
+  fs::remove(out + ".partial");
+  fs::remove(out + ".partial.json");
+  r = run_dustagg("grow --N 4 --seed 11 --quiet --stop-before 1000 --out " + out);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 // Derivation: nothing random depends on the target N (every draw is keyed by
