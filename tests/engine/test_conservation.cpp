@@ -97,8 +97,12 @@ TEST(Conservation, KineticEnergyBookkeeping) {
   AllPairs all;
   all.update(s);
   const Diagnostics d = measure(s, ContactParams{}, no_cutoff, all);
-  EXPECT_DOUBLE_EQ(d.kinetic_translational, 0.5 * s.mass[0] * 14 + 0.5 * s.mass[1] * 1);
-  EXPECT_DOUBLE_EQ(d.kinetic_rotational, 0.5 * s.inertia[0] * 100 + 0.5 * s.inertia[1] * 25);
+  // solid spheres of density 2.25: m = 4/3 pi rho r^3, I = 2/5 m r^2
+  const double pi = 3.14159265358979323846;
+  const double m0 = 4.0 / 3.0 * pi * 2.25 * 1e-15, m1 = 4.0 / 3.0 * pi * 2.25 * 8e-15;
+  const double i0 = 0.4 * m0 * 1e-10, i1 = 0.4 * m1 * 4e-10;
+  EXPECT_NEAR(d.kinetic_translational, 0.5 * m0 * 14 + 0.5 * m1 * 1, 1e-14 * (m0 * 14 + m1));
+  EXPECT_NEAR(d.kinetic_rotational, 0.5 * i0 * 100 + 0.5 * i1 * 25, 1e-14 * (i0 * 100 + i1 * 25));
   EXPECT_EQ(d.contacts, 0u);
   EXPECT_LT(d.potential_vdw, 0.0);
 }

@@ -2,11 +2,13 @@
 // analytic results.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.hpp"
 #include "experiments/pair_collision.hpp"
 #include "integrator/engine.hpp"
+#include "integrator/engine_config.hpp"
 #include "physics/stiffness.hpp"
 
 using namespace dustagg;
@@ -83,6 +85,44 @@ TEST(TwoSphere, EnergyConservedThroughCollisionWithoutDissipation) {
     }
 }
 
+// The same conservative pair, head on at 50 cm/s, with the total energy of the
+// diagnostics (kinetic + vdW + elastic k delta^2 / 4) taken at every step, also
+// at the deepest overlap, where the elastic term holds nearly all of it: an
+// elastic energy off by any factor (k delta^2 / 2, say) or a vdW potential that
+// does not continue F(h_min) inside the contact would break the bound there.
+TEST(TwoSphere, TotalEnergyHoldsAtEveryStepInsideTheContact) {
+  SphereStore s;
+  const double x2 = -(2 * r0 + r0);  // surface gap r0, head on
+  s.add({0, 0, 0}, r0, rho);
+  s.add({x2, 0, 0}, r0, rho);
+  const double v = 50.0;
+  s.vel[0] = {-v / 2, 0, 0};
+  s.vel[1] = {v / 2, 0, 0};
+  EngineConfig cfg;
+  cfg.exact_pairs = true;
+  cfg.contact.k_out_over_k_in = 1.0;
+  cfg.contact.sliding = false;
+  cfg.contact.rolling = false;
+  Engine e(s, resolve(cfg, s, v));
+  const double e0 = e.diagnostics().total();
+  const double kin0 = e.diagnostics().kinetic();
+  double worst = 0.0, elastic_peak = 0.0;
+  std::uint64_t in_contact = 0;
+  e.run(static_cast<std::uint64_t>(4.0 * r0 / v / e.settings().dt), 1, [&](const Engine& en) {
+    const Diagnostics d = en.diagnostics();
+    if (d.contacts > 0) {
+      ++in_contact;
+      worst = std::max(worst, std::abs(d.total() - e0));
+      elastic_peak = std::max(elastic_peak, d.potential_elastic);
+    }
+    return false;
+  });
+  ASSERT_GT(in_contact, 100u) << "the pair never stayed in contact";
+  EXPECT_GT(elastic_peak, 0.9 * kin0) << "the contact never stored the collision's energy";
+  // the one-off error of the force's kink at contact onset, at c = 0.01 (above)
+  EXPECT_LT(worst, 2e-5 * std::abs(e0));
+}
+
 TEST(TwoSphere, EnergyErrorIsSecondOrderInTimeStep) {
   double coarse = 0.0, fine = 0.0;
   for (double b = 0.0; b < 1.5 * r0; b += 0.1 * r0) {
@@ -156,21 +196,25 @@ TEST(TwoSphere, SlidingFrictionDeceleratesAtThePredictedRate) {
 }
 
 TEST(TwoSphere, BadSetupNamesTheKey) {
+  // the key of the ConfigError that run_pair_collision throws, or "" if none
+  auto key_of = [](const PairSetup& s) -> std::string {
+    try {
+      run_pair_collision(s);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return "";
+  };
   PairSetup s;
   s.r2 = -1e-5;
-  try {
-    run_pair_collision(s);
-    FAIL();
-  } catch (const ConfigError& e) {
-    EXPECT_EQ(e.key(), "r2");
-  }
+  EXPECT_EQ(key_of(s), "r2");
   s = PairSetup{};
   s.speed = std::nan("");
-  EXPECT_THROW(run_pair_collision(s), ConfigError);
+  EXPECT_EQ(key_of(s), "speed");
   s = PairSetup{};
   s.engine.contact.k_out_over_k_in = 2.0;
-  EXPECT_THROW(run_pair_collision(s), ConfigError);
+  EXPECT_EQ(key_of(s), "contact.k_out_over_k_in");
   s = PairSetup{};
   s.impact_parameter = 3e-5;
-  EXPECT_THROW(run_pair_collision(s), ConfigError);
+  EXPECT_EQ(key_of(s), "impact_parameter");
 }

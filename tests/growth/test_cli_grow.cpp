@@ -407,15 +407,17 @@ std::uint32_t checkpoint_stage(const std::string& out) {
 }
 
 // A run killed with SIGKILL partway leaves OUT.partial; --resume continues it
-// to the same bytes as an uninterrupted run.
+// to the same bytes as an uninterrupted run. The kill lands after stage 3 of
+// 9: the six collisions left take far longer (>= 50 ms each) than the 2 ms
+// between looks at the checkpoint, so a run that got away is a failure.
 TEST(CliGrow, ResumeAfterAKilledRun) {
   TempDir dir("cli_kill");
   const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 7 --seed 12 --quiet --out " + ref);
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
   ASSERT_EQ(r.rc, 0) << r.out;
 
   const std::string bin = DUSTAGG_BINARY;
-  std::vector<std::string> args{bin, "grow", "--N", "7", "--seed", "12", "--quiet", "--out", out};
+  std::vector<std::string> args{bin, "grow", "--N", "9", "--seed", "12", "--quiet", "--out", out};
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -447,12 +449,13 @@ TEST(CliGrow, ResumeAfterAKilledRun) {
     kill(pid, SIGKILL);
     waitpid(pid, nullptr, 0);
   }
-  if (finished || used < 3 || used >= 7) GTEST_SKIP() << "could not interrupt the run in time (used " << used << ")";
+  ASSERT_FALSE(finished) << "the run finished before its checkpoint held 3 projectiles";
+  ASSERT_GE(used, 3u) << "no checkpoint of 3 projectiles within 60 s";
   ASSERT_FALSE(fs::exists(out)) << "a killed run left a final file";
   ASSERT_TRUE(fs::exists(out + ".partial"));
   ASSERT_GT(checkpoint_stage(out), 0u) << "the kill tore the checkpoint";
 
-  r = run_dustagg("grow --N 7 --seed 12 --resume --out " + out);
+  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("resuming from"), std::string::npos) << r.out;
   EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "resumed after kill differs from the uninterrupted run";
@@ -481,15 +484,14 @@ TEST(CliGrow, InconsistentCheckpointIsNotSilentlyResumed) {
   torn.aggregate = st2.aggregate;  // metadata of stage 3, state of stage 2
   write_checkpoint(out, torn, config);
 
+  // refused, the checkpoint named and left as it was, no result written
+  const std::string before = read_bytes(out + ".partial") + read_bytes(out + ".partial.json");
   r = run_dustagg("grow --N 5 --seed 3 --mode sticking --resume --quiet --out " + out);
-  std::size_t n = 0;
-  if (fs::exists(out)) n = io::read_aggregate_state(out, 2.25).size();
-  if (r.rc == 0) {
-    EXPECT_EQ(n, 5u) << "resumed into the wrong number of spheres";
-  } else {
-    EXPECT_EQ(r.rc, 2) << r.out;
-    EXPECT_NE(r.out.find(".partial"), std::string::npos) << "error does not name the checkpoint: " << r.out;
-  }
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find(out + ".partial"), std::string::npos) << "error does not name the checkpoint: " << r.out;
+  EXPECT_NE(r.out.find("disagree: it was torn by a crash"), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out)) << "a refused checkpoint gave a result";
+  EXPECT_EQ(read_bytes(out + ".partial") + read_bytes(out + ".partial.json"), before);
 }
 
 // Every bad input exits with code 2 and names the key (or file).
@@ -615,11 +617,15 @@ TEST(CliGrow, LibraryThenFragmentGrowth) {
     EXPECT_NEAR(j["stage_metrics"][0]["P_abc"].get<double>(), 0.0, 1e-9);
     EXPECT_EQ(j["stage_metrics"][2], j["metrics"]);
   }
-  // rerunning keeps the finished aggregates
+  // rerunning keeps the finished aggregates (a regrown one would be the
+  // same bytes, so the modification time tells kept from regrown)
   const std::string before = read_bytes(io::library_aggregate_path(lib, 0));
+  const auto written = fs::last_write_time(io::library_aggregate_path(lib, 0));
   r = run_dustagg("library " + lib + " --count 2 --size 3 --seed 5");
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(read_bytes(io::library_aggregate_path(lib, 0)), before);
+  EXPECT_EQ(fs::last_write_time(io::library_aggregate_path(lib, 0)), written) << "a finished aggregate was regrown";
+  EXPECT_NE(r.out.find("exists, kept"), std::string::npos) << r.out;
 
   const std::string out = dir.file("frag.txt");
   r = run_dustagg("grow --N 6 --M 3 --seed 2 --quiet --library " + lib + " --out " + out);
@@ -725,14 +731,22 @@ TEST(CliGrow, GrowthKeepingEveryStageResumesWithItsStages) {
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("--resume"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("stages"), std::string::npos) << r.out;
-  // and with stages of another growth: the last stage is not the state
+  // with fewer stages than projectiles
   {
     std::ofstream f(out + ".partial.stages");
-    f << stages.substr(0, stages.find("\n2 ")) << "\n";  // stage 1 only: fewer stages than projectiles
+    f << stages.substr(0, stages.find("\n2 ")) << "\n";  // stage 1 only
   }
   r = run_dustagg(args + "--resume --out " + out);
   EXPECT_EQ(r.rc, 2) << r.out;
-  EXPECT_NE(r.out.find("torn"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("disagree: it was torn"), std::string::npos) << r.out;
+  // and with as many stages, of another growth: the last stage is not the state
+  const std::string other = dir.file("other.txt");
+  r = run_dustagg("grow --N 5 --seed 5 --set output.snapshots=true --quiet --stop-after 0 --out " + other);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  fs::copy_file(other + ".partial.stages", out + ".partial.stages", fs::copy_options::overwrite_existing);
+  r = run_dustagg(args + "--resume --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("is not its state: it was torn"), std::string::npos) << r.out;
 }
 
 TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
@@ -740,15 +754,17 @@ TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
   const std::string lib = dir.file("lib");
   CommandResult r = run_dustagg("library " + lib + " --count 1 --size 2 --seed 1 --quiet");
   ASSERT_EQ(r.rc, 0) << r.out;
-  r = run_dustagg("library " + lib + " --count 1 --size 3 --seed 9 --T 300 --quiet");
-  const nlohmann::json meta = read_json(lib + "/library.json");
-  const FragmentLibrary L = io::read_library(lib, 2.25);
-  if (r.rc == 0) {
-    EXPECT_EQ(L.max_stage(), 3u);
-    EXPECT_EQ(meta["size"], 3);
-  } else {
-    EXPECT_EQ(r.rc, 2) << r.out;
+  const std::string meta = read_bytes(lib + "/library.json");
+  const std::string agg = read_bytes(io::library_aggregate_path(lib, 0));
+  // another size, or the same size with another configuration: refused, the library untouched
+  for (const std::string other : {"--size 3", "--size 2 --T 300"}) {
+    r = run_dustagg("library " + lib + " --count 1 " + other + " --seed 1 --quiet");
+    EXPECT_EQ(r.rc, 2) << other << ": " << r.out;
+    EXPECT_NE(r.out.find("another size or configuration"), std::string::npos) << r.out;
+    EXPECT_EQ(read_bytes(lib + "/library.json"), meta) << other;
+    EXPECT_EQ(read_bytes(io::library_aggregate_path(lib, 0)), agg) << other;
   }
+  EXPECT_EQ(io::read_library(lib, 2.25).max_stage(), 2u);
 }
 
 }  // namespace

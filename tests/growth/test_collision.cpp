@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/constants.hpp"
 #include "core/error.hpp"
@@ -87,30 +88,44 @@ TEST(Collision, FixedDurationRunsToMaxTime) {
 
 // Without cohesion two monomers bounce (restitution 0.63); the result is never
 // connected, so every attempt fails and after max_retries + 1 attempts a
-// RuntimeFailure names the limit.
+// RuntimeFailure names the limit, the caller's aggregate left as it was.
 TEST(Collision, BouncesAreRetriedThenAClearError) {
   SphereStore agg = single_monomer();
+  agg.vel[0] = {1, -2, 3};
+  agg.omega[0] = {4, 5, -6};
+  const SphereStore before = agg;
   EngineConfig engine;
   engine.contact.cohesion = false;
   CollisionSettings settings;
   settings.fixed_duration = true;
   settings.max_time = 1e-5;  // contact after ~g0/v = 1.6e-6 s, then they fly apart
   settings.max_retries = 2;
+  std::vector<std::uint32_t> attempts;  // each attempt, once
+  const CollisionProgress progress = [&](const CollisionCheck& c) {
+    if (attempts.empty() || attempts.back() != c.attempt) attempts.push_back(c.attempt);
+  };
   try {
-    collide(agg, monomer(), engine, settings, 5, 1);
+    collide(agg, monomer(), engine, settings, 5, 1, progress);
     FAIL() << "a bounce was accepted as a connected aggregate";
   } catch (const RuntimeFailure& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("collision.max_retries"), std::string::npos) << msg;
     EXPECT_NE(msg.find("3 attempts"), std::string::npos) << msg;
   }
+  EXPECT_EQ(attempts, (std::vector<std::uint32_t>{0, 1, 2}));
+  ASSERT_EQ(agg.size(), 1u) << "the failed collision left its projectile in the aggregate";
+  EXPECT_EQ(agg.pos[0], before.pos[0]);
+  EXPECT_EQ(agg.vel[0], before.vel[0]);
+  EXPECT_EQ(agg.omega[0], before.omega[0]);
 }
 
 // A straight chain of touching monomers is a sparse target: the square
 // +-R_t covers far more than its shadow, so aims miss and must be redrawn.
 // The record must count the misses of all attempts, and the aggregate must
 // still be hit and joined. Replaying the stream (seed, k, 0) with our own
-// line-sphere test gives the exact number of misses and the offset.
+// line-sphere test gives the exact number of misses and the offset (these
+// collisions stick at the first attempt; each attempt's misses add to the
+// record, collision.cpp).
 TEST(Collision, MissesOnASparseTargetAreRedrawnAndCounted) {
   SphereStore chain;
   const int n = 6;
@@ -148,10 +163,9 @@ TEST(Collision, MissesOnASparseTargetAreRedrawnAndCounted) {
     EXPECT_EQ(agg.size(), static_cast<std::size_t>(n + 1));
     EXPECT_EQ(connected_components(agg), 1u);
     EXPECT_EQ(rec.target_radius, r_t);
-    if (rec.retries == 0) {
-      EXPECT_EQ(rec.misses, expected_misses) << "seed " << seed;
-      EXPECT_DOUBLE_EQ(rec.offset, expected_offset) << "seed " << seed;
-    }
+    ASSERT_EQ(rec.retries, 0u) << "seed " << seed << ": the replay covers the first attempt only";
+    EXPECT_EQ(rec.misses, expected_misses) << "seed " << seed;
+    EXPECT_DOUBLE_EQ(rec.offset, expected_offset) << "seed " << seed;
     EXPECT_LE(rec.offset, std::sqrt(2.0) * r_t);
     total_misses += rec.misses;
   }

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 
 #include "core/constants.hpp"
@@ -122,29 +123,33 @@ TEST(Grow, TwentyByFragmentsOfFiveGiveOneConnectedAggregate) {
   plan.seed = 8;
   plan.library = &lib;
   std::vector<std::size_t> sizes;
+  std::optional<SphereStore> first;  // the grown aggregate at stage 1: the initial target
   GrowthCallbacks cb;
-  cb.on_stage = [&](const GrowthState& st) { sizes.push_back(st.aggregate.size()); };
+  cb.on_stage = [&](const GrowthState& st) {
+    sizes.push_back(st.aggregate.size());
+    if (!first) first = st.aggregate;
+  };
   const GrowthState st = grow(plan, EngineConfig{}, CollisionSettings{}, cb);
   EXPECT_EQ(sizes, (std::vector<std::size_t>{5, 10, 15, 20}));
   expect_grown(st, plan);
 
   // the fragments keep their internal geometry: the initial target's spheres
-  // (first 5) are some library stage-5 snapshot rotated, so their mutual
-  // distances at stage 1 equal those of a library aggregate (up to rounding)
-  const Projectile first = draw_projectile(plan, 0);
-  ASSERT_EQ(first.size(), 5u);
+  // are some library stage-5 snapshot rotated, so their mutual distances at
+  // stage 1 of the growth equal those of a library aggregate (up to rounding)
+  ASSERT_TRUE(first.has_value());
+  ASSERT_EQ(first->size(), 5u);
   bool matches_some = false;
   for (const auto& a : lib.aggregates) {
     const Projectile& s = a.stages[4];
     bool same = true;
     for (std::size_t i = 0; i < 5; ++i) {
-      same = same && s.radius[i] == first.radius[i];
+      same = same && s.radius[i] == first->radius[i];
       for (std::size_t j = i + 1; j < 5; ++j)
-        same = same && std::abs(norm(s.pos[i] - s.pos[j]) - norm(first.pos[i] - first.pos[j])) < 1e-12 * 1e-5;
+        same = same && std::abs(norm(s.pos[i] - s.pos[j]) - norm(first->pos[i] - first->pos[j])) < 1e-12 * 1e-5;
     }
     matches_some = matches_some || same;
   }
-  EXPECT_TRUE(matches_some) << "a drawn fragment is not a rigidly rotated library snapshot";
+  EXPECT_TRUE(matches_some) << "the initial target is not a rigidly rotated library snapshot";
 }
 
 // A fragment draw is a rotated copy: distances and radii are kept, the centre
@@ -172,8 +177,17 @@ TEST(Grow, FragmentDrawIsARotatedSnapshotWithItsVelocities) {
   EXPECT_LT(norm(p.pos[0] + p.pos[1]), 1e-18) << "not centred on the centre of mass";
   EXPECT_NEAR(norm(p.vel[0]), std::sqrt(14.0), 1e-12);
   EXPECT_NEAR(norm(p.omega[1]), 7.0, 1e-12);
-  // the same rotation acts on positions, velocities and spins
-  EXPECT_NEAR(dot(p.vel[1], p.pos[1] - p.pos[0]), -2e-5, 1e-17);
+  // the same rotation acts on positions, velocities and spins: every dot
+  // product with the separation d (stage (2e-5, 0, 0)) and between the
+  // vectors is kept, and so is the handedness of a triple product
+  const Vec3 d = p.pos[1] - p.pos[0];
+  EXPECT_NEAR(dot(p.vel[0], d), 2e-5, 1e-17);
+  EXPECT_NEAR(dot(p.vel[1], d), -2e-5, 1e-17);
+  EXPECT_NEAR(dot(p.omega[0], d), 8e-5, 1e-17);
+  EXPECT_NEAR(dot(p.omega[1], d), 0.0, 1e-17);
+  EXPECT_NEAR(dot(p.vel[0], p.omega[0]), 32.0, 1e-12);
+  EXPECT_NEAR(dot(p.vel[0], p.omega[1]), 21.0, 1e-12);
+  EXPECT_NEAR(dot(cross(p.vel[0], p.omega[0]), d), -6e-5, 1e-17);
   EXPECT_THROW(lib.draw(3, rng), ConfigError);
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "io/config.hpp"
@@ -112,10 +113,25 @@ TEST(GrowthConfig, BadValuesNameTheirKey) {
 }
 
 TEST(GrowthConfig, WrongTypesAreErrorsNotDefaults) {
-  // a string where a number belongs must not silently become the default
-  EXPECT_THROW(read("[growth]\nT = \"hot\"\n"), ConfigError);
-  EXPECT_THROW(read("[growth]\nN = 2.5\n"), ConfigError);
-  EXPECT_THROW(read("[growth]\nweld = \"yes\"\n"), ConfigError);
+  // a string where a number belongs must not silently become the default;
+  // the error names the key and says what it must be
+  auto error_of = [](const std::string& toml) -> std::pair<std::string, std::string> {
+    try {
+      read(toml);
+    } catch (const ConfigError& e) {
+      return {e.key(), e.what()};
+    }
+    return {"", ""};
+  };
+  const auto t = error_of("[growth]\nT = \"hot\"\n");
+  EXPECT_EQ(t.first, "growth.T");
+  EXPECT_NE(t.second.find("must be a number"), std::string::npos) << t.second;
+  const auto n = error_of("[growth]\nN = 2.5\n");
+  EXPECT_EQ(n.first, "growth.N");
+  EXPECT_NE(n.second.find("must be a whole number"), std::string::npos) << n.second;
+  const auto w = error_of("[growth]\nweld = \"yes\"\n");
+  EXPECT_EQ(w.first, "growth.weld");
+  EXPECT_NE(w.second.find("must be true or false"), std::string::npos) << w.second;
 }
 
 TEST(GrowthConfig, MissingLibraryDirectoryNamesTheFile) {

@@ -1,6 +1,6 @@
 // The random ingredients of a collision: Maxwell-Boltzmann speeds, isotropic
 // directions, offsets uniform over the square +-R_t, uniform rotations
-// (SPEC section 5). All streams are seeded, so every check is deterministic;
+// (SPEC section 5), and lognormal monomer radii (SPEC section 1). All streams are seeded, so every check is deterministic;
 // the bounds are 5 standard errors (or chi-square / KS at p ~ 1e-4), which a
 // correct sampler fails with negligible probability for a given seed and a
 // wrong one (e.g. a factor sqrt(2) in the scale, a disc instead of a square,
@@ -15,6 +15,7 @@
 #include "core/constants.hpp"
 #include "growth/aim.hpp"
 #include "growth/thermal_speed.hpp"
+#include "state/monomer_radii.hpp"
 #include "state/sphere_store.hpp"
 
 namespace dustagg {
@@ -195,6 +196,75 @@ TEST(Sampling, RandomRotationsAreUniform) {
     EXPECT_NEAR(s[k] / n, 0.0, 5 * se1) << "entry " << k;
     EXPECT_NEAR(ss[k] / n, 1.0 / 3.0, 5 * se2) << "entry " << k;
   }
+}
+
+// The first two moments of the entries do not pin the Haar measure (the 24
+// rotations of a cube match them exactly): its rotation angle theta in [0, pi]
+// has the density (1 - cos theta) / pi, CDF (theta - sin theta) / pi;
+// Kolmogorov-Smirnov against it (1.95 / sqrt(n): the 0.1% level), and
+// Archimedes for the rotation axis, whose x component is uniform on [-1, 1].
+TEST(Sampling, RandomRotationAnglesAndAxesFollowTheHaarMeasure) {
+  Rng rng({32});
+  std::vector<double> theta(n_draws);
+  std::vector<long> axis_x(20, 0);
+  for (auto& t : theta) {
+    const Quat q = random_rotation(rng);
+    t = 2.0 * std::acos(std::min(1.0, std::abs(q.w)));
+    const Vec3 axis = q.v / norm(q.v);
+    axis_x[std::min(19, static_cast<int>((axis.x + 1) / 2 * 20))]++;
+  }
+  std::sort(theta.begin(), theta.end());
+  const double n = n_draws;
+  double d = 0;
+  for (std::size_t i = 0; i < theta.size(); ++i) {
+    const double f = (theta[i] - std::sin(theta[i])) / constants::pi;
+    d = std::max({d, f - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - f});
+  }
+  EXPECT_LT(d, 1.95 / std::sqrt(n)) << "KS distance of the rotation angle " << d;
+  EXPECT_LT(chi_square_uniform(axis_x, n), chi_square_limit(20));
+}
+
+// Lognormal radii (SPEC section 1): ln r ~ Normal(mu, sigma) with mu = ln r0 -
+// 1.5 sigma^2, so that <r^3>^(1/3) = r0 (0.1 um, sigma 0.2: median
+// r0 exp(-0.06) = 0.0942 um, mean r0 exp(-0.04) = 0.0961 um). A location off
+// by sigma^2 (ln r0 - 0.5 sigma^2, say) moves the mean of ln r by ~90
+// standard errors here.
+TEST(Sampling, LognormalRadiiHaveTheCubicMeanR0) {
+  MonomerRadii radii;  // the defaults: lognormal, r0 = 1e-5 cm, sigma = 0.2
+  ASSERT_EQ(radii.kind, MonomerRadii::Kind::lognormal);
+  const double r0 = radii.r0, sigma = radii.sigma, mu = std::log(r0) - 1.5 * sigma * sigma;
+  Rng rng({2025, 1});
+  std::vector<double> z(n_draws);  // (ln r - mu) / sigma, standard normal if right
+  double s_ln = 0, s_ln2 = 0, s_r = 0, s_r3 = 0;
+  for (auto& x : z) {
+    const double r = radii.draw(rng);
+    ASSERT_GT(r, 0.0);
+    const double l = std::log(r);
+    s_ln += l, s_ln2 += l * l, s_r += r, s_r3 += r * r * r;
+    x = (l - mu) / sigma;
+  }
+  const double n = n_draws;
+  const double mean_ln = s_ln / n, var_ln = s_ln2 / n - mean_ln * mean_ln;
+  EXPECT_NEAR(mean_ln, mu, 5 * sigma / std::sqrt(n));
+  EXPECT_NEAR(std::sqrt(var_ln), sigma, 5 * sigma / std::sqrt(2 * n));
+  // moments of a lognormal: <r^k> = exp(k mu + k^2 sigma^2 / 2)
+  auto moment = [&](double k) { return std::exp(k * mu + 0.5 * k * k * sigma * sigma); };
+  EXPECT_NEAR(moment(3), r0 * r0 * r0, 1e-12 * r0 * r0 * r0);  // the definition of mu
+  const double se_r3 = std::sqrt((moment(6) - moment(3) * moment(3)) / n);
+  EXPECT_NEAR(s_r3 / n, r0 * r0 * r0, 5 * se_r3);
+  const double se_r = std::sqrt((moment(2) - moment(1) * moment(1)) / n);
+  EXPECT_NEAR(s_r / n, r0 * std::exp(-sigma * sigma), 5 * se_r);  // 0.0961 um
+  // Kolmogorov-Smirnov of the standardised ln r against the normal CDF
+  std::sort(z.begin(), z.end());
+  double d = 0;
+  for (std::size_t i = 0; i < z.size(); ++i) {
+    const double f = 0.5 * std::erfc(-z[i] / std::sqrt(2.0));
+    d = std::max({d, f - static_cast<double>(i) / n, static_cast<double>(i + 1) / n - f});
+  }
+  EXPECT_LT(d, 1.95 / std::sqrt(n)) << "KS distance of ln r " << d;
+  // constant radii are r0 exactly
+  radii.kind = MonomerRadii::Kind::constant;
+  for (int i = 0; i < 10; ++i) EXPECT_EQ(radii.draw(rng), r0);
 }
 
 }  // namespace

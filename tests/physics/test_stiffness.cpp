@@ -39,10 +39,28 @@ TEST(ContactParamsValidation, NamesTheKey) {
     EXPECT_EQ(e.key(), "contact.k_out_over_k_in");
     EXPECT_NE(std::string(e.what()).find("k_out may not exceed k_in"), std::string::npos);
   }
+  auto key_of = [](const ContactParams& q) -> std::string {
+    try {
+      validate(q);
+    } catch (const ConfigError& e) {
+      return e.key();
+    }
+    return "";
+  };
   p = ContactParams{};
+  EXPECT_EQ(key_of(p), "");
   p.h_min = std::nan("");
-  EXPECT_THROW(validate(p), ConfigError);
+  EXPECT_EQ(key_of(p), "contact.h_min");
   p = ContactParams{};
   p.mu_s = -0.1;
-  EXPECT_THROW(validate(p), ConfigError);
+  EXPECT_EQ(key_of(p), "contact.mu_s");
+  p = ContactParams{};
+  p.mu_r = -0.1;
+  EXPECT_EQ(key_of(p), "contact.mu_r");
+  p = ContactParams{};
+  p.k_in = 0.0;
+  EXPECT_EQ(key_of(p), "contact.k_in");
+  p = ContactParams{};
+  p.hamaker = -1e-12;
+  EXPECT_EQ(key_of(p), "contact.hamaker");
 }
