@@ -123,6 +123,44 @@ TEST(TwoSphere, TotalEnergyHoldsAtEveryStepInsideTheContact) {
   EXPECT_LT(worst, 2e-5 * std::abs(e0));
 }
 
+// The spring sliding law without dissipation (k_out = k_in: no tangential
+// damping; mu_s so large that the spring never slides): an oblique collision
+// stores part of its energy in the tangential spring, k_t |xi|^2 / 2, and the
+// total with it must hold at every step in contact as well (measured: within
+// 1.4e-3 of the spring's peak energy, 2.5e-5 of the total, at c = 0.01).
+TEST(TwoSphere, SpringLawEnergyHoldsAtEveryStepOfAnObliqueContact) {
+  SphereStore s;
+  const double b = 0.5 * r0;  // impact parameter
+  s.add({0, 0, 0}, r0, rho);
+  s.add({-std::sqrt(9.0 * r0 * r0 - b * b), b, 0}, r0, rho);  // surface gap r0 along the line
+  const double v = 50.0;
+  s.vel[0] = {-v / 2, 0, 0};
+  s.vel[1] = {v / 2, 0, 0};
+  EngineConfig cfg;
+  cfg.exact_pairs = true;
+  cfg.contact.k_out_over_k_in = 1.0;
+  cfg.contact.sliding_law = SlidingLaw::spring;
+  cfg.contact.mu_s = 1e6;
+  cfg.contact.rolling = false;
+  Engine e(s, resolve(cfg, s, v));
+  const double e0 = e.diagnostics().total();
+  double worst = 0.0, spring_peak = 0.0;
+  std::uint64_t in_contact = 0;
+  e.run(static_cast<std::uint64_t>(4.0 * r0 / v / e.settings().dt), 1, [&](const Engine& en) {
+    const Diagnostics d = en.diagnostics();
+    if (d.contacts > 0) {
+      ++in_contact;
+      worst = std::max(worst, std::abs(d.total() - e0));
+      spring_peak = std::max(spring_peak, d.potential_spring);
+    }
+    return false;
+  });
+  ASSERT_GT(in_contact, 100u) << "the pair never stayed in contact";
+  EXPECT_GT(spring_peak, 0.01 * std::abs(e0)) << "the tangential spring never held energy";
+  EXPECT_LT(worst, 0.02 * spring_peak) << "worst " << worst << " spring peak " << spring_peak << " e0 " << e0;
+  EXPECT_LT(worst, 1e-4 * std::abs(e0)) << "worst " << worst << " spring peak " << spring_peak << " e0 " << e0;
+}
+
 TEST(TwoSphere, EnergyErrorIsSecondOrderInTimeStep) {
   double coarse = 0.0, fine = 0.0;
   for (double b = 0.0; b < 1.5 * r0; b += 0.1 * r0) {
