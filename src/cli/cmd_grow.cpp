@@ -47,6 +47,8 @@ void run(const GrowArgs& a) {
   opt.stop_before = GrowthRunOptions::TimeLimit::from_now(a.stop_before);
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
+  if (r.finished_before) return;
+  remove_checkpoint(g.output);
   if (!a.quiet)
     std::fprintf(stderr, "%s wrote %s (+ .json): N = %zu in %.1f s\n", opt.label.c_str(), g.output.c_str(),
                  r.state.aggregate.size(), r.wall_seconds);

@@ -78,6 +78,10 @@ void run(const LibraryArgs& a) {
     const std::string path = io::library_aggregate_path(a.dir, static_cast<std::size_t>(k));
     if (fs::exists(path)) {
       if (!a.quiet) std::fprintf(stderr, "[library] %s exists, kept\n", path.c_str());
+      // what a run killed right after writing it may have left
+      remove_checkpoint(path + ".final");
+      fs::remove(path + ".final.json");
+      fs::remove(path + ".final");
       continue;
     }
     io::GrowthConfig gk = g;
@@ -111,6 +115,8 @@ void run(const LibraryArgs& a) {
     meta_k["stage_metrics"] = std::move(stage_metrics);  // [M - 1]: the stage of M monomers
     io::write_file_atomically(path + ".json", meta_k.dump(2) + "\n");
     io::write_library_stages(path, r.stages, g.engine.density);
+    // only now that aggregate k is in the library: a run killed before this resumes from the checkpoint
+    remove_checkpoint(gk.output);
     fs::remove(gk.output + ".json");
     fs::remove(gk.output);
   }

@@ -48,7 +48,7 @@ void run(const PairOptions& o) {
   setup.initial_gap = o.gap;
   setup.max_time = o.max_time;
   if (o.speed > 0.0 && o.temperature > 0.0)
-    throw ConfigError("--speed", std::to_string(o.speed), "give either --speed or --temperature, not both");
+    throw ConfigError("--speed", number_text(o.speed), "give either --speed or --temperature, not both");
   if (o.temperature > 0.0) {
     // mean relative speed of two Maxwellian particles: sqrt(8 k T / (pi mu))
     const double m1 = sphere_mass(o.r1, setup.engine.density), m2 = sphere_mass(o.r2, setup.engine.density);
@@ -60,7 +60,7 @@ void run(const PairOptions& o) {
     setup.speed = 6.1;
   } else {
     throw ConfigError(o.temperature <= 0.0 && o.temperature != -1.0 ? "--temperature" : "--speed",
-                      std::to_string(o.temperature != -1.0 ? o.temperature : o.speed), "must be > 0");
+                      number_text(o.temperature != -1.0 ? o.temperature : o.speed), "must be > 0");
   }
 
   const PairResult r = run_pair_collision(setup);

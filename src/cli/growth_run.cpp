@@ -65,17 +65,27 @@ struct Checkpoint {
   std::optional<double> cpu;  // their CPU time [s]; unknown for checkpoints of builds that did not record it
 };
 
-// The option that continues a run from a state: --extend (a grown aggregate
-// of a smaller N) or --resume (a checkpoint); errors about the state name it.
-const char* continuation_option(bool extension) { return extension ? "--extend" : "--resume"; }
+// Where a run's starting state comes from: its own checkpoint (--resume), a
+// grown aggregate of a smaller N (--extend), or, with --resume, the finished
+// growth itself (then there is nothing left to do). Errors about it name the option.
+enum class Source { checkpoint, extension, finished };
+const char* continuation_option(Source from) { return from == Source::extension ? "--extend" : "--resume"; }
+const char* continuation_option(bool extension) {
+  return continuation_option(extension ? Source::extension : Source::checkpoint);
+}
 
-// A grown state and its sidecar: a checkpoint, or with `extension` a grown
-// aggregate of a smaller N.
-Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, double density, bool extension) {
-  const std::string key = continuation_option(extension);
+// A grown state and its sidecar, checked against this run's configuration.
+Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, double density, Source from) {
+  const std::string key = continuation_option(from);
+  const bool extension = from == Source::extension;
   std::ifstream in(path + ".json");
   if (!in) throw ConfigError(key, "\"" + path + ".json\"", "cannot read the sidecar of " + path);
-  const nlohmann::json j = nlohmann::json::parse(in);
+  const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+  if (j.is_discarded() || !j.is_object() || !j.contains("config") || !j.contains("projectiles_used") ||
+      !j.contains("collisions"))
+    throw ConfigError(key, "\"" + path + ".json\"",
+                      "is not the sidecar of a dustagg growth (not JSON, or config, projectiles_used or collisions "
+                      "missing): torn by a crash or another file; remove it and " + path + " to start again");
   nlohmann::json here = opt.config, there = j.at("config");
   if (extension)  // the target and the output may differ; nothing random depends on them
     for (nlohmann::json* c : {&here, &there}) {
@@ -83,13 +93,17 @@ Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, doub
       (*c)["growth"].erase("C");
       (*c)["output"].erase("path");
     }
-  const std::string what = extension ? "the growth in it" : "the checkpoint";
+  const char* what = from == Source::extension  ? "the growth in it"
+                     : from == Source::finished ? "the finished growth in it"
+                                                : "the checkpoint";
+  const char* there_name = from == Source::checkpoint ? " in the checkpoint); " : " in it); ";
+  const char* allowed = from == Source::extension  ? "only growth.N, growth.C and output.path may differ"
+                        : from == Source::finished ? "remove it or choose another output.path"
+                                                   : "remove it (and its .json) to start again";
   if (const auto d = first_difference(here, there))
     throw ConfigError(key, "\"" + path + "\"",
-                      what + " was made with a different configuration (" + d->path + " is " + d->a + " here, " +
-                          d->b + (extension ? " in it); " : " in the checkpoint); ") +
-                          (extension ? "only growth.N, growth.C and output.path may differ"
-                                     : "remove it or run without --resume"));
+                      std::string(what) + " was made with a different configuration (" + d->path + " is " + d->a +
+                          " here, " + d->b + there_name + allowed);
   Checkpoint cp;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);
@@ -111,14 +125,37 @@ Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, doub
 std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
   namespace fs = std::filesystem;
   if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
-  return load_state(partial, opt, density, false);
+  return load_state(partial, opt, density, Source::checkpoint);
+}
+
+// With --resume and no checkpoint: the finished growth of this configuration
+// at the output path, if there is one (a re-submitted batch task that already
+// finished must not grow it again). Its stages, when kept, come from
+// OUT.stages.txt; without that file it is grown again.
+std::optional<GrowthRunResult> load_finished(const io::GrowthConfig& g, const GrowthRunOptions& opt,
+                                             bool keep_stages) {
+  namespace fs = std::filesystem;
+  if (!fs::exists(g.output) || !fs::exists(g.output + ".json")) return std::nullopt;
+  {
+    std::ifstream in(g.output + ".json");
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    if (j.is_discarded() || !j.value("complete", false)) return std::nullopt;
+  }
+  if (keep_stages && !fs::exists(g.output + ".stages.txt")) return std::nullopt;
+  Checkpoint cp = load_state(g.output, opt, g.engine.density, Source::finished);
+  if (cp.state.projectiles_used != g.plan.C) return std::nullopt;
+  GrowthRunResult res;
+  res.state = std::move(cp.state);
+  if (keep_stages) res.stages = io::read_library_aggregate(g.output + ".stages.txt");
+  res.finished_before = true;
+  return res;
 }
 
 // The growth to continue with --extend: it must exist and be smaller than the plan.
 Checkpoint load_extension(const std::string& path, const GrowthRunOptions& opt, const GrowthPlan& plan,
                           double density) {
   if (!std::filesystem::exists(path)) throw ConfigError("--extend", "\"" + path + "\"", "no such file");
-  Checkpoint cp = load_state(path, opt, density, true);
+  Checkpoint cp = load_state(path, opt, density, Source::extension);
   if (cp.state.projectiles_used >= plan.C)
     throw ConfigError("--extend", "\"" + path + "\"",
                       "it has " + std::to_string(cp.state.aggregate.size()) + " spheres already; growth.N = " +
@@ -171,7 +208,18 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   double wall_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
   std::optional<double> cpu_before = 0.0;  // unknown (and so the total) if the checkpoint did not record it
   std::optional<Checkpoint> cp;
+  if (!opt.resume && std::filesystem::exists(partial))
+    throw ConfigError("output.path", "\"" + g.output + "\" has the checkpoint " + partial +
+                                         " of an unfinished run: continue it with --resume, or remove " + partial +
+                                         " and its .json to start again");
   if (opt.resume) cp = load_checkpoint(partial, opt, g.engine.density);
+  if (opt.resume && !cp)
+    if (auto done = load_finished(g, opt, keep_stages)) {
+      if (!opt.quiet)
+        std::fprintf(stderr, "%s %s is finished already (N = %zu): nothing to do (--resume)\n", opt.label.c_str(),
+                     g.output.c_str(), done->state.aggregate.size());
+      return std::move(*done);
+    }
   const bool extending = !cp && !opt.extend.empty();
   if (extending) cp = load_extension(opt.extend, opt, plan, g.engine.density);
   if (cp) {
@@ -250,10 +298,14 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                       metadata(g, opt, res.state, wall_before + res.wall_seconds, cpu_total(cpu_before, c0), true));
   if (g.snapshots && keep_stages)
     io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
+  return res;
+}
+
+void remove_checkpoint(const std::string& output) {
+  const std::string partial = output + ".partial";
   std::filesystem::remove(partial);
   std::filesystem::remove(partial + ".json");
-  std::filesystem::remove(stages_partial);
-  return res;
+  std::filesystem::remove(partial + ".stages");
 }
 
 }  // namespace dustagg::cli

@@ -50,6 +50,7 @@ struct GrowthRunResult {
   GrowthState state;
   LibraryAggregate stages;  // every stage, when asked for
   double wall_seconds = 0.0;
+  bool finished_before = false;  // --resume found the growth finished: nothing was grown or written
 };
 
 // Thrown when a run stops at --stop-after or --stop-before: its checkpoint is on disk and
@@ -58,7 +59,15 @@ struct GrowthStopped : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// Grows plan into g.output (checkpointing on the way) and writes it with metadata.
+// Grows plan into g.output (checkpointing on the way) and writes it with
+// metadata. The checkpoint stays until the caller, its own outputs written
+// too, calls remove_checkpoint: a crash before then resumes from it. Without
+// opt.resume an existing checkpoint is an error (it is never overwritten);
+// with it, a finished growth of the same configuration at g.output is
+// returned as it is (finished_before).
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages);
+
+// Removes the checkpoint of the growth into `output` (OUT.partial, its .json and .stages).
+void remove_checkpoint(const std::string& output);
 
 }  // namespace dustagg::cli

@@ -22,13 +22,13 @@ void validate(const PairSetup& s) {
   require_positive("r1", s.r1);
   require_positive("r2", s.r2);
   require_positive("speed", s.speed);
-  if (std::isnan(s.max_time) || s.max_time == 0.0) throw ConfigError("max_time", std::to_string(s.max_time), "must be > 0 [s], or < 0 for automatic");
+  if (std::isnan(s.max_time) || s.max_time == 0.0) throw ConfigError("max_time", number_text(s.max_time), "must be > 0 [s], or < 0 for automatic");
   require_positive("rest_tolerance", s.rest_tolerance);
   require_positive("rest_window", s.rest_window);
   if (!std::isfinite(s.impact_parameter) || s.impact_parameter < 0.0 || s.impact_parameter >= s.r1 + s.r2)
-    throw ConfigError("impact_parameter", std::to_string(s.impact_parameter),
+    throw ConfigError("impact_parameter", number_text(s.impact_parameter),
                       "must be in [0, r1 + r2) so that the spheres meet");
-  if (!std::isfinite(s.initial_gap)) throw ConfigError("initial_gap", "nan", "must be a number [cm]");
+  if (!std::isfinite(s.initial_gap)) throw ConfigError("initial_gap", number_text(s.initial_gap), "must be a number [cm]");
   validate(s.engine);
 }
 

@@ -25,7 +25,7 @@ void validate(const CollisionSettings& c) {
   require_non_negative("collision.near_gap", c.near_gap);
   if (c.check_every < 1) throw ConfigError("collision.check_every", std::to_string(c.check_every), "must be >= 1");
   if (c.max_retries < 0) throw ConfigError("collision.max_retries", std::to_string(c.max_retries), "must be >= 0");
-  if (!(c.connect_factor >= 1.0)) throw ConfigError("collision.connect_factor", std::to_string(c.connect_factor), "must be >= 1");
+  if (!(c.connect_factor >= 1.0)) throw ConfigError("collision.connect_factor", number_text(c.connect_factor), "must be >= 1");
   if (std::isnan(c.initial_gap)) throw ConfigError("collision.initial_gap", "nan", "must be a number [cm]");
 }
 

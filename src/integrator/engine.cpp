@@ -11,13 +11,13 @@ namespace dustagg {
 
 void validate(const EngineSettings& e) {
   validate(e.contact);
-  if (!std::isfinite(e.dt) || e.dt <= 0.0) throw ConfigError("engine.dt", std::to_string(e.dt), "must be > 0 [s]");
+  if (!std::isfinite(e.dt) || e.dt <= 0.0) throw ConfigError("engine.dt", number_text(e.dt), "must be > 0 [s]");
   if (!e.exact_pairs) {
-    if (!(e.gap_cutoff > 0.0)) throw ConfigError("engine.cutoff_gap", std::to_string(e.gap_cutoff), "must be > 0");
-    if (!(e.skin > 0.0) || !std::isfinite(e.skin)) throw ConfigError("engine.skin", std::to_string(e.skin), "must be > 0");
-    if (!(e.near_gap > 0.0)) throw ConfigError("engine.far_gap", std::to_string(e.near_gap), "must be > 0");
+    if (!(e.gap_cutoff > 0.0)) throw ConfigError("engine.cutoff_gap", number_text(e.gap_cutoff), "must be > 0");
+    if (!(e.skin > 0.0) || !std::isfinite(e.skin)) throw ConfigError("engine.skin", number_text(e.skin), "must be > 0");
+    if (!(e.near_gap > 0.0)) throw ConfigError("engine.far_gap", number_text(e.near_gap), "must be > 0");
     if (e.near_gap < e.gap_cutoff && !(e.far_refresh > 0.0 && std::isfinite(e.far_refresh)))
-      throw ConfigError("engine.far_refresh", std::to_string(e.far_refresh), "must be > 0");
+      throw ConfigError("engine.far_refresh", number_text(e.far_refresh), "must be > 0");
   }
 }
 

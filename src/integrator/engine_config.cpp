@@ -16,7 +16,7 @@ void validate(const EngineConfig& e) {
   require_positive("stiffness.dmax", e.stiffness.dmax);
   require_positive("stiffness.v_floor", e.stiffness.v_floor);
   require_positive("engine.c", e.c);
-  if (e.c > 0.2) throw ConfigError("engine.c", std::to_string(e.c), "must be <= 0.2 (a contact needs many steps)");
+  if (e.c > 0.2) throw ConfigError("engine.c", number_text(e.c), "must be <= 0.2 (a contact needs many steps)");
   require_positive("engine.cutoff_gap", e.cutoff_gap);
   require_positive("engine.skin", e.skin);
   require_positive("engine.far_gap", e.far_gap);

@@ -22,10 +22,11 @@ std::string format_aggregate(const SphereStore& s) {
 }
 
 void write_aggregate(const std::string& path, const SphereStore& s, const nlohmann::ordered_json& metadata) {
-  // The state first, then its metadata: readers (and --resume) take the
-  // metadata as the word on what the state is, and check them against each other.
-  write_file_atomically(path, format_aggregate(s));
-  write_file_atomically(path + ".json", metadata.dump(2) + "\n");
+  // Both written and flushed first, then renamed back to back, the state first:
+  // readers (and --resume) take the metadata as the word on what the state
+  // is, and check them against each other.
+  const std::string state = format_aggregate(s), meta = metadata.dump(2) + "\n";
+  write_files_atomically({{path, state}, {path + ".json", meta}});
 }
 
 SphereStore read_aggregate_state(const std::string& path, double density) {

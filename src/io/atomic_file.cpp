@@ -1,8 +1,10 @@
 #include "io/atomic_file.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 
@@ -10,28 +12,84 @@
 #include <unistd.h>
 
 namespace dustagg::io {
+namespace {
 
-void write_file_atomically(const std::string& path, std::string_view content) {
+std::string temporary_path(const std::string& path) {
   char host[256] = "host";
   if (::gethostname(host, sizeof host) != 0) std::snprintf(host, sizeof host, "host");
   host[sizeof host - 1] = '\0';
-  const std::string tmp = path + ".tmp." + host + "." + std::to_string(::getpid());
+  return path + ".tmp." + host + "." + std::to_string(::getpid());
+}
+
+// Writes content to tmp and flushes it to disk; on any failure removes tmp
+// and throws, naming it.
+void write_and_flush(const std::string& tmp, std::string_view content) {
   const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd < 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
+  auto fail = [&](const char* what) {
+    const std::string err = std::strerror(errno);
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error(std::string("cannot ") + what + " " + tmp + ": " + err);
+  };
   std::size_t done = 0;
   while (done < content.size()) {
     const ssize_t w = ::write(fd, content.data() + done, content.size() - done);
     if (w < 0) {
       if (errno == EINTR) continue;
-      const std::string err = std::strerror(errno);
-      ::close(fd);
-      throw std::runtime_error("cannot write " + tmp + ": " + err);
+      fail("write");
     }
     done += static_cast<std::size_t>(w);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) throw std::runtime_error("cannot write " + tmp + ": " + std::strerror(errno));
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + std::strerror(errno));
+  if (::fsync(fd) != 0) fail("flush");
+  if (::close(fd) != 0) {
+    const std::string err = std::strerror(errno);
+    ::unlink(tmp.c_str());
+    throw std::runtime_error("cannot write " + tmp + ": " + err);
+  }
+}
+
+std::string directory_of(const std::string& path) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  return dir.empty() ? "." : dir;
+}
+
+// Flushes a directory, so that a rename into it survives a power loss (best
+// effort: some file systems do not allow it).
+void flush_directory(const std::string& dir) {
+  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd < 0) return;
+  ::fsync(fd);
+  ::close(fd);
+}
+
+}  // namespace
+
+void write_files_atomically(const std::vector<std::pair<std::string, std::string_view>>& files) {
+  std::vector<std::string> tmps;
+  try {
+    for (const auto& [path, content] : files) {
+      tmps.push_back(temporary_path(path));
+      write_and_flush(tmps.back(), content);
+    }
+  } catch (...) {
+    for (const auto& t : tmps) ::unlink(t.c_str());
+    throw;
+  }
+  for (std::size_t k = 0; k < files.size(); ++k)
+    if (std::rename(tmps[k].c_str(), files[k].first.c_str()) != 0) {
+      const std::string err = std::strerror(errno);
+      for (std::size_t l = k; l < tmps.size(); ++l) ::unlink(tmps[l].c_str());
+      throw std::runtime_error("cannot rename " + tmps[k] + " to " + files[k].first + ": " + err);
+    }
+  std::vector<std::string> dirs;
+  for (const auto& f : files)
+    if (const std::string d = directory_of(f.first); std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);
+  for (const auto& d : dirs) flush_directory(d);
+}
+
+void write_file_atomically(const std::string& path, std::string_view content) {
+  write_files_atomically({{path, content}});
 }
 
 }  // namespace dustagg::io

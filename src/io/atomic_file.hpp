@@ -1,14 +1,22 @@
 #pragma once
 // Atomic file writes: the content goes to PATH.tmp.HOST.PID, is flushed to
-// disk, then renamed over PATH, so a crash leaves either the old file or the
-// new one, never half of one, and processes writing the same file at once
-// (array tasks on a shared library directory) do not write into each other's
-// temporary file: the last rename wins.
+// disk, then renamed over PATH (and the directory flushed), so a crash leaves
+// either the old file or the new one, never half of one, and processes
+// writing the same file at once (array tasks on a shared library directory)
+// do not write into each other's temporary file: the last rename wins.
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace dustagg::io {
 
 void write_file_atomically(const std::string& path, std::string_view content);
+
+// Several files that belong together (a state and its metadata): every one is
+// written and flushed to its temporary file first, then they are renamed in
+// the order given, back to back, so that a crash leaves them apart only in the
+// microseconds between two renames, not for the time a flush takes.
+void write_files_atomically(const std::vector<std::pair<std::string, std::string_view>>& files);
 
 }  // namespace dustagg::io

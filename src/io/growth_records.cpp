@@ -1,5 +1,7 @@
 #include "io/growth_records.hpp"
 
+#include <cmath>
+
 #include "io/json_util.hpp"
 
 namespace dustagg::io {
@@ -42,7 +44,8 @@ nlohmann::ordered_json metrics_json(const SphereStore& s, double density) {
   const metrics::StructureMetrics m = metrics::compute_metrics(s.pos, s.radius, opt);
   nlohmann::ordered_json j;
   for (const auto& v : metrics::metrics_table(m)) {
-    if (v.kind == metrics::MetricKind::boolean) j[std::string(v.name)] = v.value != 0.0;
+    if (std::isnan(v.value)) j[std::string(v.name)] = nullptr;  // undefined (e.g. the Draine test of a degenerate shape)
+    else if (v.kind == metrics::MetricKind::boolean) j[std::string(v.name)] = v.value != 0.0;
     else if (v.kind == metrics::MetricKind::integer) j[std::string(v.name)] = static_cast<long long>(v.value);
     else j[std::string(v.name)] = json_number(v.value);
   }

@@ -57,7 +57,7 @@ GrowthConfig read_growth_config(Config& cfg) {
   if (every < 1) throw ConfigError("collision.check_every", std::to_string(every), "must be >= 1");
   cs.check_every = static_cast<std::uint64_t>(every);
   if (auto g0 = cfg.optional_number("collision.initial_gap")) {
-    if (*g0 < 0.0) throw ConfigError("collision.initial_gap", std::to_string(*g0), "must be >= 0 [cm]");
+    if (*g0 < 0.0) throw ConfigError("collision.initial_gap", number_text(*g0), "must be >= 0 [cm]");
     cs.initial_gap = *g0;
   }
   cs.max_retries = static_cast<int>(cfg.integer("collision.max_retries", cs.max_retries));

@@ -8,6 +8,7 @@
 #include <Eigen/Eigenvalues>
 
 #include "core/constants.hpp"
+#include "core/error.hpp"
 
 namespace dustagg::metrics {
 
@@ -25,7 +26,7 @@ void check_input(std::span<const Vec3> x, std::span<const double> r, double dens
       throw std::invalid_argument("metrics: sphere " + std::to_string(i) + " has a non-finite position");
     if (!(r[i] > 0.0) || !std::isfinite(r[i]))
       throw std::invalid_argument("metrics: sphere " + std::to_string(i) + " has radius " +
-                                  std::to_string(r[i]) + " (must be finite and > 0)");
+                                  number_text(r[i]) + " (must be finite and > 0)");
   }
 }
 

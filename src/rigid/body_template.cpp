@@ -7,6 +7,7 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
+#include "core/error.hpp"
 #include "state/sphere_store.hpp"
 
 namespace dustagg::rigid {
@@ -25,10 +26,10 @@ void check_input(std::span<const Vec3> x, std::span<const double> r, std::span<c
       throw std::invalid_argument("rigid body: sphere " + std::to_string(i) + " has a non-finite position");
     if (!(r[i] > 0.0) || !std::isfinite(r[i]))
       throw std::invalid_argument("rigid body: sphere " + std::to_string(i) + " has radius " +
-                                  std::to_string(r[i]) + " (must be finite and > 0)");
+                                  number_text(r[i]) + " (must be finite and > 0)");
     if (!(m[i] > 0.0) || !std::isfinite(m[i]))
       throw std::invalid_argument("rigid body: sphere " + std::to_string(i) + " has mass " +
-                                  std::to_string(m[i]) + " (must be finite and > 0)");
+                                  number_text(m[i]) + " (must be finite and > 0)");
   }
 }
 

@@ -29,9 +29,9 @@ const char* to_string(MonomerRadii::Kind k) {
 
 void validate(const MonomerRadii& m) {
   if (!std::isfinite(m.r0) || m.r0 <= 0.0)
-    throw ConfigError("monomer.r0", std::to_string(m.r0), "must be a finite radius > 0 [cm]");
+    throw ConfigError("monomer.r0", number_text(m.r0), "must be a finite radius > 0 [cm]");
   if (!std::isfinite(m.sigma) || m.sigma < 0.0 || m.sigma > 2.0)
-    throw ConfigError("monomer.sigma", std::to_string(m.sigma), "must be in [0, 2]");
+    throw ConfigError("monomer.sigma", number_text(m.sigma), "must be in [0, 2]");
 }
 
 }  // namespace dustagg

@@ -319,6 +319,54 @@ TEST(CliGrow, StopBeforeKeepsTheCheckpointAndResumesToTheSameFile) {
   expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file("--stop-before");
 }
 
+// A checkpoint is never overwritten by a run that was not asked to continue
+// it: without --resume it is an error that names it and says what to do.
+TEST(CliGrow, AnUnfinishedRunsCheckpointIsNotOverwrittenWithoutResume) {
+  TempDir dir("cli_no_resume");
+  const std::string out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 5 --seed 3 --quiet --stop-after 0 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  const std::string before = read_bytes(out + ".partial") + read_bytes(out + ".partial.json");
+  r = run_dustagg("grow --N 5 --seed 3 --quiet --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find(out + ".partial"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("continue it with --resume"), std::string::npos) << r.out;
+  EXPECT_EQ(read_bytes(out + ".partial") + read_bytes(out + ".partial.json"), before);
+  EXPECT_FALSE(fs::exists(out));
+  r = run_dustagg("grow --N 5 --seed 3 --quiet --resume --out " + out);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+// --resume on a growth that finished (a batch task submitted again) leaves
+// it as it is; a finished growth of another configuration there is an error.
+TEST(CliGrow, ResumingAFinishedGrowthDoesNothing) {
+  TempDir dir("cli_resume_done");
+  const std::string out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 4 --seed 3 --quiet --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string bytes = read_bytes(out) + read_bytes(out + ".json");
+  const auto written = fs::last_write_time(out);
+  r = run_dustagg("grow --N 4 --seed 3 --resume --out " + out);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("is finished already (N = 4)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("1/3"), std::string::npos) << "it grew again: " << r.out;
+  EXPECT_EQ(read_bytes(out) + read_bytes(out + ".json"), bytes);
+  EXPECT_EQ(fs::last_write_time(out), written);
+  r = run_dustagg("grow --N 4 --seed 3 --T 300 --quiet --resume --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("growth.T is 300.0 here, 1000.0 in it"), std::string::npos) << r.out;
+  EXPECT_EQ(read_bytes(out) + read_bytes(out + ".json"), bytes);
+  // with the stages kept, they are read back (and a growth to another N is grown)
+  const std::string snap = dir.file("snap.txt");
+  const std::string args = "grow --N 4 --seed 3 --quiet --set output.snapshots=true --resume --out " + snap;
+  ASSERT_EQ(run_dustagg(args).rc, 0);
+  const std::string stages = read_bytes(snap + ".stages.txt");
+  r = run_dustagg(args);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(snap + ".stages.txt"), stages);
+}
+
 // The estimate decides: with a cap of 1 s (collisions at N = 2-4 settle
 // after ~1e-5 s, ~0.1 s of wall time) the next collision at the cap is ~1e8
 // steps, hours, so 1000 s stop the run after its first collision, while at

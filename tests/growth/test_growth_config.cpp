@@ -2,6 +2,7 @@
 // ConfigError naming the key (or the file).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 #include <utility>
 
@@ -132,6 +133,20 @@ TEST(GrowthConfig, WrongTypesAreErrorsNotDefaults) {
   const auto w = error_of("[growth]\nweld = \"yes\"\n");
   EXPECT_EQ(w.first, "growth.weld");
   EXPECT_NE(w.second.find("must be true or false"), std::string::npos) << w.second;
+}
+
+// Small values keep their digits in the message (std::to_string showed 1e-7 as "-0.000000").
+TEST(GrowthConfig, BadSmallValuesAreShownWithTheirDigits) {
+  try {
+    read("[monomer]\nr0 = -1e-7\n");
+    FAIL() << "a negative radius was accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_EQ(e.key(), "monomer.r0");
+    EXPECT_NE(std::string(e.what()).find("-1e-07"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(number_text(-4.7e-12), "-4.7e-12");
+  EXPECT_EQ(number_text(0.1), "0.1");
+  EXPECT_EQ(number_text(std::nan("")), "nan");
 }
 
 TEST(GrowthConfig, MissingLibraryDirectoryNamesTheFile) {

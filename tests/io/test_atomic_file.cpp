@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,27 @@ TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
   io::write_file_atomically(f, "second, longer\n");
   EXPECT_EQ(read_all(f), "second, longer\n");
   EXPECT_EQ(d.entries(), 1u) << "a temporary file was left";
+}
+
+// Files that belong together are all written, or (a failure before any
+// rename) none, and no temporary file survives either way.
+TEST(AtomicFile, FilesThatBelongTogetherAreWrittenTogetherOrNotAtAll) {
+  Dir d;
+  const std::string a = (d.path / "state.txt").string(), b = (d.path / "state.txt.json").string();
+  io::write_files_atomically({{a, "state 1\n"}, {b, "{\"stage\": 1}\n"}});
+  EXPECT_EQ(read_all(a), "state 1\n");
+  EXPECT_EQ(read_all(b), "{\"stage\": 1}\n");
+  EXPECT_EQ(d.entries(), 2u) << "a temporary file was left";
+  // the second file's directory does not exist: nothing is renamed, the first is kept as it was
+  const std::string bad = (d.path / "missing" / "x.json").string();
+  try {
+    io::write_files_atomically({{a, "state 2\n"}, {bad, "{}\n"}});
+    FAIL() << "writing into a missing directory succeeded";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read_all(a), "state 1\n") << "a file of a failed set was replaced";
+  EXPECT_EQ(d.entries(), 2u) << "a temporary file of a failed set was left";
 }
 
 // Four processes write the same path 50 times each, each its own 256 KiB
