@@ -1,6 +1,7 @@
 // dustagg metrics FILE... : structure metrics (SPEC section 7) of aggregate
 // files, one row per file, as an aligned table, CSV or JSON. Column names and
 // order come from metrics::metrics_table(), the one place they are defined.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -125,6 +126,13 @@ void run_metrics(const MetricsArgs& args) {
   std::vector<Row> rows;
   for (const std::string& f : args.files) {
     const io::AggregateText agg = io::read_aggregate_text(f);
+    // a stage file stacks every stage of a growth: measured as one aggregate
+    // it would be all of them at once, overlapping
+    if (std::find(agg.columns.begin(), agg.columns.end(), "stage") != agg.columns.end())
+      throw ConfigError("files", "\"" + f + "\"",
+                        "holds every stage of a growth (a library aggregate or OUT.stages.txt: a 'stage' column), "
+                        "not one aggregate; the metrics of each stage are in its .json (stage_metrics), or measure "
+                        "the rows of one stage (numpy: a[a[:, 0] == M, 1:])");
     rows.push_back({f, metrics::compute_metrics(agg.x, agg.r, opt)});
   }
   for (const Row& row : rows)

@@ -2,7 +2,10 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "core/error.hpp"
 #include "io/aggregate_text_reader.hpp"
@@ -75,6 +78,19 @@ FragmentLibrary read_library(const std::string& dir, double /*density*/) {
   }
   if (lib.aggregates.empty())
     throw ConfigError("growth.library", "\"" + dir + "\"", "holds no aggregate_001.txt (make one with dustagg library)");
+  // A library still being grown (or with a task that failed) would give
+  // growths that depend on when they ran: all its aggregates or none.
+  if (const fs::path meta = fs::path(dir) / "library.json"; fs::exists(meta)) {
+    std::ifstream in(meta);
+    const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
+    const long count = j.is_object() ? j.value("count", 0L) : 0L;
+    if (count > 0 && lib.aggregates.size() < static_cast<std::size_t>(count))
+      throw ConfigError("growth.library", "\"" + dir + "\"",
+                        "holds " + std::to_string(lib.aggregates.size()) + " of the " + std::to_string(count) +
+                            " aggregates its library.json names (" + library_aggregate_path(dir, lib.aggregates.size()) +
+                            " is missing): finish it with dustagg library (the same --count, --size and "
+                            "configuration) before growing from it");
+  }
   return lib;
 }
 

@@ -797,6 +797,24 @@ TEST(CliGrow, GrowthKeepingEveryStageResumesWithItsStages) {
   EXPECT_NE(r.out.find("is not its state: it was torn"), std::string::npos) << r.out;
 }
 
+// A library whose array tasks are not all done (--only) is not drawn from:
+// the growth would depend on which aggregates happened to be there.
+TEST(CliGrow, AnUnfinishedLibraryIsAnErrorNamingTheMissingAggregate) {
+  TempDir dir("cli_lib_partial");
+  const std::string lib = dir.file("lib"), out = dir.file("f.txt");
+  CommandResult r = run_dustagg("library " + lib + " --count 2 --size 2 --seed 1 --only 1 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("grow --N 4 --M 2 --seed 1 --quiet --library " + lib + " --out " + out);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("holds 1 of the 2 aggregates"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(io::library_aggregate_path(lib, 1)), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(out));
+  r = run_dustagg("library " + lib + " --count 2 --size 2 --seed 1 --only 2 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("grow --N 4 --M 2 --seed 1 --quiet --library " + lib + " --out " + out);
+  EXPECT_EQ(r.rc, 0) << r.out;
+}
+
 TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
   TempDir dir("cli_lib_mix");
   const std::string lib = dir.file("lib");

@@ -134,7 +134,17 @@ TEST(CliMetrics, BadInputFailsWithFileAndLine) {
   EXPECT_NE(density.rc, 0);
   EXPECT_NE(density.err.find("--density"), std::string::npos) << density.err;
   const auto format = run("'" + data + "dimer_plain.txt' --format xml");
-  EXPECT_NE(format.rc, 0);
+  EXPECT_EQ(format.rc, 2);
+  EXPECT_NE(format.err.find("--format"), std::string::npos) << format.err;
+  // a file of every stage of a growth is not one aggregate
+  const auto stages = dir / "dustagg_metrics_stages.txt";
+  std::ofstream(stages) << "# stage x y z r\n1 0 0 0 1\n2 0 0 0 1\n2 2 0 0 1\n";
+  const auto st = run("'" + stages.string() + "'");
+  std::filesystem::remove(stages);
+  EXPECT_EQ(st.rc, 2);
+  EXPECT_TRUE(st.out.empty()) << st.out;
+  EXPECT_NE(st.err.find(stages.string()), std::string::npos) << st.err;
+  EXPECT_NE(st.err.find("every stage"), std::string::npos) << st.err;
 }
 
 // A 300-sphere BPCA aggregate in micron-sized monomers, [cm], written with 17
