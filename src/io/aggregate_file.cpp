@@ -1,9 +1,11 @@
 #include "io/aggregate_file.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <map>
 
+#include "core/error.hpp"
 #include "io/aggregate_text_reader.hpp"
 #include "io/atomic_file.hpp"
 
@@ -37,11 +39,26 @@ SphereStore read_aggregate_state(const std::string& path, double density) {
     if (!col.count(name))
       throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a dustagg state file (" +
                                             aggregate_columns + ")");
-  auto value = [&](const char* name, std::size_t i) { return t.values[col.at(name)][i]; };
+  // every value of a state is finite, and a body id a whole number >= -1
+  // (the reader checks only the positions and radii)
+  auto value = [&](const char* name, std::size_t i) {
+    const double v = t.values[col.at(name)][i];
+    if (!std::isfinite(v))
+      throw AggregateFileError(path, t.line[i], std::string("column '") + name + "': " + number_text(v) +
+                                                    " is not a finite number");
+    return v;
+  };
   SphereStore s;
   s.reserve(t.x.size());
   for (std::size_t i = 0; i < t.x.size(); ++i) {
-    const int body = col.count("body") ? static_cast<int>(value("body", i)) : -1;
+    int body = -1;
+    if (col.count("body")) {
+      const double b = value("body", i);
+      if (b != std::floor(b) || b < -1.0 || b > 2.0e9)
+        throw AggregateFileError(path, t.line[i], "column 'body': " + number_text(b) +
+                                                      " is not a body id (a whole number >= -1; -1: a free sphere)");
+      body = static_cast<int>(b);
+    }
     s.add(t.x[i], t.r[i], density, {value("vx", i), value("vy", i), value("vz", i)},
           {value("wx", i), value("wy", i), value("wz", i)}, body);
   }

@@ -198,6 +198,7 @@ AggregateText parse_aggregate_text(std::istream& in, const std::string& name) {
     for (std::size_t c = 0; c < n_columns; ++c) out.values[c].push_back(row[c]);
     out.x.push_back({row[col[0]], row[col[1]], row[col[2]]});
     out.r.push_back(r);
+    out.line.push_back(line_no);
     seen_data = true;
   }
   if (in.bad()) throw AggregateFileError(name, line_no, "read error");

@@ -47,6 +47,7 @@ struct AggregateText {
   std::vector<double> r;                     // radii, > 0
   std::vector<std::string> columns;          // column names (x y z r when the file has no header)
   std::vector<std::vector<double>> values;   // values[c][i]: column c of sphere i
+  std::vector<std::size_t> line;             // line[i]: the file's line of sphere i (from 1)
   bool has_header = false;
 };
 

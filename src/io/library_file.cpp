@@ -1,5 +1,6 @@
 #include "io/library_file.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -45,17 +46,28 @@ LibraryAggregate read_library_aggregate(const std::string& path) {
   for (std::size_t c = 0; c < t.columns.size(); ++c) col[t.columns[c]] = c;
   for (const char* name : {"stage", "vx", "vy", "vz", "wx", "wy", "wz"})
     if (!col.count(name)) throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a library file");
+  auto value = [&](const char* name, std::size_t i) {
+    const double v = t.values[col[name]][i];
+    if (!std::isfinite(v))
+      throw AggregateFileError(path, t.line[i], std::string("column '") + name + "': " + number_text(v) +
+                                                    " is not a finite number");
+    return v;
+  };
   LibraryAggregate a;
   for (std::size_t i = 0; i < t.x.size(); ++i) {
-    const auto stage = static_cast<std::size_t>(t.values[col["stage"]][i]);
-    if (stage < 1 || stage > a.stages.size() + 1)
-      throw AggregateFileError(path, i + 2, "stages must count up from 1");
-    if (stage == a.stages.size() + 1) a.stages.emplace_back();
+    // the stage of each sphere: the current one, or the next (they count up from 1, each one whole)
+    const double stage = value("stage", i);
+    const double current = static_cast<double>(a.stages.size());
+    if (!((stage == current && current >= 1.0) || stage == current + 1.0))
+      throw AggregateFileError(path, t.line[i], "column 'stage': " + number_text(stage) + " after stage " +
+                                                    number_text(current) +
+                                                    " (stages count up from 1, one after another)");
+    if (stage == current + 1.0) a.stages.emplace_back();
     Projectile& p = a.stages.back();
     p.pos.push_back(t.x[i]);
     p.radius.push_back(t.r[i]);
-    p.vel.push_back({t.values[col["vx"]][i], t.values[col["vy"]][i], t.values[col["vz"]][i]});
-    p.omega.push_back({t.values[col["wx"]][i], t.values[col["wy"]][i], t.values[col["wz"]][i]});
+    p.vel.push_back({value("vx", i), value("vy", i), value("vz", i)});
+    p.omega.push_back({value("wx", i), value("wy", i), value("wz", i)});
   }
   return a;
 }

@@ -25,6 +25,7 @@
 #include "growth/grow.hpp"
 #include "growth_test_support.hpp"
 #include "io/aggregate_file.hpp"
+#include "io/aggregate_text_reader.hpp"
 #include "io/config.hpp"
 #include "io/growth_records.hpp"
 #include "io/library_file.hpp"
@@ -195,6 +196,51 @@ TEST(CliGrow, AggregateFileRoundTripsBitForBit) {
   const SphereStore t = io::read_aggregate_state(path, 2.25);
   EXPECT_TRUE(stores_identical(s, t));
   EXPECT_EQ(read_json(path + ".json")["note"], "test");
+}
+
+// A state or library file with a value that cannot be what was written (a
+// non-finite velocity, a body id that is not a whole number >= -1, stages that
+// do not count up one by one) is refused naming the file, line and column.
+TEST(CliGrow, MalformedStateAndLibraryFilesNameTheLineAndColumn) {
+  TempDir dir("malformed");
+  const std::string head = std::string("# ") + io::aggregate_columns + "\n";
+  const std::string ok = "0 0 0 1e-5 9.4e-15 1 2 3 4 5 6 -1\n";
+  auto state_error = [&](const std::string& row) -> std::string {
+    const std::string path = dir.file("s.txt");
+    std::ofstream(path) << head << ok << row;
+    try {
+      io::read_aggregate_state(path, 2.25);
+    } catch (const io::AggregateFileError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  EXPECT_NE(state_error("2e-5 0 0 1e-5 9.4e-15 nan 0 0 0 0 0 -1\n").find("s.txt:3: column 'vx'"), std::string::npos);
+  EXPECT_NE(state_error("2e-5 0 0 1e-5 9.4e-15 0 0 0 0 inf 0 -1\n").find(":3: column 'wy'"), std::string::npos);
+  EXPECT_NE(state_error("2e-5 0 0 1e-5 9.4e-15 0 0 0 0 0 0 2.5\n").find(":3: column 'body': 2.5"), std::string::npos);
+  EXPECT_NE(state_error("2e-5 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -2\n").find("column 'body'"), std::string::npos);
+  EXPECT_EQ(state_error("2e-5 0 0 1e-5 9.4e-15 0 0 0 0 0 0 0\n"), "");
+
+  auto library_error = [&](const std::string& rows) -> std::string {
+    const std::string path = dir.file("aggregate_001.txt");
+    std::ofstream(path) << "# stage x y z r m vx vy vz wx wy wz body\n" << rows;
+    try {
+      io::read_library_aggregate(path);
+    } catch (const io::AggregateFileError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  const std::string one = "1 0 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -1\n";
+  const std::string two = "2 0 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -1\n2 2e-5 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -1\n";
+  EXPECT_EQ(library_error(one + two), "");
+  EXPECT_NE(library_error(two).find(":2: column 'stage': 2 after stage 0"), std::string::npos);
+  EXPECT_NE(library_error("0 0 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -1\n").find("column 'stage'"), std::string::npos);
+  EXPECT_NE(library_error(one + "1.5 0 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -1\n").find(":3: column 'stage': 1.5"),
+            std::string::npos);
+  EXPECT_NE(library_error(one + two + "1 0 0 0 1e-5 9.4e-15 0 0 0 0 0 0 -1\n").find(":5: column 'stage': 1 after stage 2"),
+            std::string::npos);
+  EXPECT_NE(library_error(one + "2 0 0 0 1e-5 9.4e-15 0 nan 0 0 0 0 -1\n").find(":3: column 'vy'"), std::string::npos);
 }
 
 // Writes PATH.partial as the CLI does after stage k (metadata, then state).
