@@ -61,10 +61,18 @@ void run(const LibraryArgs& a) {
   const std::string meta_path = (fs::path(a.dir) / "library.json").string();
   if (fs::exists(meta_path)) {
     std::ifstream in(meta_path);
-    nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
-    if (old.is_discarded() || old.value("size", -1L) != a.size || old["config"] != nlohmann::json(meta["config"]))
+    const nlohmann::json old = nlohmann::json::parse(in, nullptr, false);
+    if (old.is_discarded() || !old.is_object() || !old.contains("config"))
       throw ConfigError("library", "\"" + a.dir + "\"",
-                        "holds aggregates made with another size or configuration (" + meta_path +
+                        meta_path + " is not a library's metadata (not JSON, or no config); use another directory");
+    std::string why;
+    if (old.value("size", -1L) != a.size)
+      why = "size " + std::to_string(old.value("size", -1L)) + ", here " + std::to_string(a.size);
+    else if (const auto d = first_difference(nlohmann::json(meta["config"]), old["config"]))
+      why = d->path + " is " + d->b + " there, " + d->a + " here";
+    if (!why.empty())
+      throw ConfigError("library", "\"" + a.dir + "\"",
+                        "holds aggregates made with another size or configuration (" + meta_path + ": " + why +
                             "); use another directory");
   }
   io::write_file_atomically(meta_path, meta.dump(2) + "\n");

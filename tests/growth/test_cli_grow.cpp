@@ -17,6 +17,7 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -869,10 +870,13 @@ TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
   const std::string meta = read_bytes(lib + "/library.json");
   const std::string agg = read_bytes(io::library_aggregate_path(lib, 0));
   // another size, or the same size with another configuration: refused, the library untouched
-  for (const std::string other : {"--size 3", "--size 2 --T 300"}) {
+  const std::vector<std::pair<std::string, std::string>> others{{"--size 3", "size 2, here 3"},
+                                                                {"--size 2 --T 300", "growth.T is 1000.0 there, 300.0 here"}};
+  for (const auto& [other, why] : others) {
     r = run_dustagg("library " + lib + " --count 1 " + other + " --seed 1 --quiet");
     EXPECT_EQ(r.rc, 2) << other << ": " << r.out;
     EXPECT_NE(r.out.find("another size or configuration"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find(why), std::string::npos) << r.out;
     EXPECT_EQ(read_bytes(lib + "/library.json"), meta) << other;
     EXPECT_EQ(read_bytes(io::library_aggregate_path(lib, 0)), agg) << other;
   }
