@@ -1,6 +1,8 @@
 // `dustagg pair`: the two-sphere experiment, for calibrating the contact model
 // and checking the physics from outside. Prints one JSON object.
+#include <cmath>
 #include <cstdio>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -22,13 +24,29 @@ struct PairOptions {
   std::string config_file;
   std::vector<std::string> sets;
   double r1 = 1e-5, r2 = 1e-5;
-  double speed = -1.0;
-  double temperature = -1.0;
+  std::optional<double> speed, temperature, gap, max_time;  // unset: the defaults below
   double b = 0.0;
-  double gap = -1.0;
-  double max_time = -1.0;
   bool no_cohesion = false, no_friction = false;
 };
+
+// The options' own checks, naming the option (the experiment's validate()
+// would name its fields).
+void validate(const PairOptions& o) {
+  auto positive = [](const char* option, double v, const char* unit) {
+    if (!(v > 0.0) || !std::isfinite(v)) throw ConfigError(option, number_text(v), std::string("must be > 0 ") + unit);
+  };
+  positive("--r1", o.r1, "[cm]");
+  positive("--r2", o.r2, "[cm]");
+  if (o.speed) positive("--speed", *o.speed, "[cm/s]");
+  if (o.temperature) positive("--temperature", *o.temperature, "[K]");
+  if (o.speed && o.temperature)
+    throw ConfigError("--speed", number_text(*o.speed), "give either --speed or --temperature, not both");
+  if (o.max_time) positive("--max-time", *o.max_time, "[s]");
+  if (o.gap && (!(*o.gap >= 0.0) || !std::isfinite(*o.gap)))
+    throw ConfigError("--gap", number_text(*o.gap), "must be >= 0 [cm]");
+  if (!(o.b >= 0.0) || !(o.b < o.r1 + o.r2))
+    throw ConfigError("--b", number_text(o.b), "must be in [0, r1 + r2) [cm], so that the spheres meet");
+}
 
 void run(const PairOptions& o) {
   Config cfg = o.config_file.empty() ? Config{} : Config::from_file(o.config_file);
@@ -42,25 +60,19 @@ void run(const PairOptions& o) {
   PairSetup setup;
   setup.engine = read_engine_config(cfg);
   cfg.reject_unknown();
+  validate(o);
   setup.r1 = o.r1;
   setup.r2 = o.r2;
   setup.impact_parameter = o.b;
-  setup.initial_gap = o.gap;
-  setup.max_time = o.max_time;
-  if (o.speed > 0.0 && o.temperature > 0.0)
-    throw ConfigError("--speed", number_text(o.speed), "give either --speed or --temperature, not both");
-  if (o.temperature > 0.0) {
+  setup.initial_gap = o.gap.value_or(-1.0);    // < 0: the smaller radius
+  setup.max_time = o.max_time.value_or(-1.0);  // < 0: automatic
+  if (o.temperature) {
     // mean relative speed of two Maxwellian particles: sqrt(8 k T / (pi mu))
     const double m1 = sphere_mass(o.r1, setup.engine.density), m2 = sphere_mass(o.r2, setup.engine.density);
     const double mu = m1 * m2 / (m1 + m2);
-    setup.speed = std::sqrt(8.0 * constants::k_boltzmann * o.temperature / (constants::pi * mu));
-  } else if (o.speed > 0.0) {
-    setup.speed = o.speed;
-  } else if (o.speed == -1.0 && o.temperature == -1.0) {
-    setup.speed = 6.1;
+    setup.speed = std::sqrt(8.0 * constants::k_boltzmann * *o.temperature / (constants::pi * mu));
   } else {
-    throw ConfigError(o.temperature <= 0.0 && o.temperature != -1.0 ? "--temperature" : "--speed",
-                      number_text(o.temperature != -1.0 ? o.temperature : o.speed), "must be > 0");
+    setup.speed = o.speed.value_or(6.1);
   }
 
   const PairResult r = run_pair_collision(setup);

@@ -1,6 +1,10 @@
 // The `dustagg pair` command, run as a user would.
 #include <gtest/gtest.h>
 
+#include <vector>
+
+#include <utility>
+
 #include <cmath>
 #include <string>
 
@@ -33,9 +37,20 @@ TEST(CliPair, BadInputIsAClearError) {
   CommandResult r = run_dustagg("pair --set contact.mu_z=1");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.out.find("contact.mu_z"), std::string::npos) << r.out;
-  r = run_dustagg("pair --r1 0");
-  EXPECT_NE(r.rc, 0);
-  EXPECT_NE(r.out.find("r1"), std::string::npos) << r.out;
+  // each bad option value is named as the option, with its value; none falls back to a default
+  for (const auto& [args, named] : std::vector<std::pair<std::string, std::string>>{
+           {"--r1 0", "'--r1': 0"},
+           {"--speed -1", "'--speed': -1"},
+           {"--temperature 0", "'--temperature': 0"},
+           {"--speed 5 --temperature 1000", "either --speed or --temperature"},
+           {"--gap -1e-5", "'--gap': -1e-05"},
+           {"--gap inf", "'--gap': inf"},
+           {"--max-time -1", "'--max-time': -1"},
+           {"--b 2e-5", "'--b': 2e-05"}}) {
+    r = run_dustagg("pair " + args);
+    EXPECT_EQ(r.rc, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(named), std::string::npos) << args << ": " << r.out;
+  }
   r = run_dustagg("pair --set contact.k_out_over_k_in=2");
   EXPECT_EQ(r.rc, 2);
   EXPECT_NE(r.out.find("k_out may not exceed k_in"), std::string::npos) << r.out;
