@@ -24,8 +24,11 @@ struct GrowArgs {
 
 void run(const GrowArgs& a) {
   Config cfg = a.config_file.empty() ? Config{} : Config::from_file(a.config_file);
-  auto put = [&](const char* key, const std::string& v, bool quoted = false) {
-    if (!v.empty()) cfg.set(std::string(key) + "=" + (quoted ? "\"" + v + "\"" : v));
+  // strings (the mode, paths) are taken as they are, numbers parsed
+  auto put = [&](const char* key, const std::string& v, bool is_string = false) {
+    if (v.empty()) return;
+    if (is_string) cfg.set_string(key, v);
+    else cfg.set(std::string(key) + "=" + v);
   };
   put("growth.N", a.n);
   put("growth.M", a.m);

@@ -14,7 +14,7 @@ GrowthPlan make_plan(std::optional<std::int64_t> n, std::optional<std::int64_t> 
     throw ConfigError(!n ? "growth.N" : (!m ? "growth.M" : "growth.C"), "missing",
                       "give at least two of N, M, C (N = C M)");
   auto check_positive = [](const char* key, std::int64_t v) {
-    if (v < 1 || v > 10000000) throw ConfigError(key, std::to_string(v), "must be a whole number >= 1");
+    if (v < 1 || v > 10000000) throw ConfigError(key, std::to_string(v), "must be a whole number from 1 to 10000000");
   };
   if (n) check_positive("growth.N", *n);
   if (m) check_positive("growth.M", *m);

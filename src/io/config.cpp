@@ -77,8 +77,6 @@ void Config::set(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0)
     throw ConfigError("--set", "\"" + assignment + "\"", "expected key=value, e.g. contact.mu_s=0.2");
   const std::string key = assignment.substr(0, eq);
-  if (source_ == "<defaults>") source_ = "--set";
-  else if (source_.find("--set") == std::string::npos) source_ += " or --set";
   const std::string value = assignment.substr(eq + 1);
   toml::table parsed;
   try {
@@ -86,6 +84,17 @@ void Config::set(const std::string& assignment) {
   } catch (const toml::parse_error&) {
     parsed = toml::table{{"v", value}};  // a bare word: a string
   }
+  put(key, std::move(*parsed.get("v")), value);
+}
+
+void Config::set_string(const std::string& key, const std::string& value) {
+  put(key, toml::value<std::string>(value), value);
+}
+
+void Config::put(const std::string& key, toml::node&& v, const std::string& shown) {
+  if (source_ == "<defaults>") source_ = "--set";
+  else if (source_.find("--set") == std::string::npos) source_ += " or --set";
+  const std::string& value = shown;
   const auto parts = split_key(key);
   toml::table* t = &table_;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
@@ -97,7 +106,7 @@ void Config::set(const std::string& assignment) {
     if (!node->is_table()) throw ConfigError(key, "\"" + value + "\"", "'" + parts[k] + "' is not a table");
     t = node->as_table();
   }
-  t->insert_or_assign(parts.back(), *parsed.get("v"));
+  t->insert_or_assign(parts.back(), std::move(v));
 }
 
 const toml::node* Config::find(const std::string& key) const {

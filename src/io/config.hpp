@@ -23,6 +23,8 @@ class Config {
   // "a.b.c=value": value is parsed as a TOML value (numbers, true/false,
   // "quoted strings", [arrays]); a bare word is taken as a string.
   void set(const std::string& assignment);
+  // key = value as a string, taken as it is (a path with quotes or backslashes).
+  void set_string(const std::string& key, const std::string& value);
 
   double number(const std::string& key, double fallback);
   std::int64_t integer(const std::string& key, std::int64_t fallback);
@@ -42,6 +44,7 @@ class Config {
   const std::set<std::string, std::less<>>& asked() const { return asked_; }
 
  private:
+  void put(const std::string& key, toml::node&& value, const std::string& shown);
   const toml::node* find(const std::string& key) const;
   void remember(const std::string& key, const toml::node& value);
 

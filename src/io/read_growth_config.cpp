@@ -60,7 +60,10 @@ GrowthConfig read_growth_config(Config& cfg) {
     if (*g0 < 0.0) throw ConfigError("collision.initial_gap", number_text(*g0), "must be >= 0 [cm]");
     cs.initial_gap = *g0;
   }
-  cs.max_retries = static_cast<int>(cfg.integer("collision.max_retries", cs.max_retries));
+  const std::int64_t retries = cfg.integer("collision.max_retries", cs.max_retries);
+  if (retries < 0 || retries > 1000000)
+    throw ConfigError("collision.max_retries", std::to_string(retries), "must be a whole number from 0 to 1000000");
+  cs.max_retries = static_cast<int>(retries);
   cs.connect_factor = cfg.number("collision.connect_factor", cs.connect_factor);
   validate(cs);
 

@@ -199,6 +199,20 @@ TEST(CliGrow, AggregateFileRoundTripsBitForBit) {
   EXPECT_EQ(read_json(path + ".json")["note"], "test");
 }
 
+// --out and --library are paths, taken as they are: a backslash or a double
+// quote in one is part of the name (they used to pass through TOML quoting).
+TEST(CliGrow, OutputPathsAreTakenAsTheyAre) {
+  TempDir dir("cli_paths");
+  const std::string out = dir.file("a\\b \"c\".txt");
+  CommandResult r = run_dustagg("grow --N 2 --seed 1 --quiet --out '" + out + "'");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out)) << out;
+  EXPECT_EQ(read_json(out + ".json")["config"]["output"]["path"], out);
+  r = run_dustagg("grow --N 4 --seed 1 --quiet --set growth.N=1e8 --out '" + out + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.out.find("from 1 to 10000000"), std::string::npos) << r.out;
+}
+
 // A state or library file with a value that cannot be what was written (a
 // non-finite velocity, a body id that is not a whole number >= -1, stages that
 // do not count up one by one) is refused naming the file, line and column.
