@@ -10,6 +10,7 @@
 #include "integrator/engine.hpp"
 #include "integrator/engine_config.hpp"
 #include "physics/stiffness.hpp"
+#include "support/config_error_key.hpp"
 
 using namespace dustagg;
 
@@ -85,42 +86,56 @@ TEST(TwoSphere, EnergyConservedThroughCollisionWithoutDissipation) {
     }
 }
 
-// The same conservative pair, head on at 50 cm/s, with the total energy of the
+namespace {
+// Two r0 spheres at 50 cm/s relative speed, the second starting a surface gap
+// r0 away along its line of flight with impact parameter b, run for 4 r0 / v
+// with the diagnostics taken at every step: over the steps in contact, the
+// largest |total - total at the start| and the peak elastic and spring energies.
+struct ContactEnergies {
+  double e0 = 0.0, kinetic0 = 0.0, worst = 0.0, elastic_peak = 0.0, spring_peak = 0.0;
+  std::uint64_t steps_in_contact = 0;
+};
+ContactEnergies energies_through_contact(const EngineConfig& cfg, double b) {
+  SphereStore s;
+  s.add({0, 0, 0}, r0, rho);
+  s.add({-std::sqrt(9.0 * r0 * r0 - b * b), b, 0}, r0, rho);
+  const double v = 50.0;
+  s.vel[0] = {-v / 2, 0, 0};
+  s.vel[1] = {v / 2, 0, 0};
+  Engine e(s, resolve(cfg, s, v));
+  ContactEnergies c;
+  c.e0 = e.diagnostics().total();
+  c.kinetic0 = e.diagnostics().kinetic();
+  e.run(static_cast<std::uint64_t>(4.0 * r0 / v / e.settings().dt), 1, [&](const Engine& en) {
+    const Diagnostics d = en.diagnostics();
+    if (d.contacts > 0) {
+      ++c.steps_in_contact;
+      c.worst = std::max(c.worst, std::abs(d.total() - c.e0));
+      c.elastic_peak = std::max(c.elastic_peak, d.potential_elastic);
+      c.spring_peak = std::max(c.spring_peak, d.potential_spring);
+    }
+    return false;
+  });
+  return c;
+}
+}  // namespace
+
+// The same conservative pair, head on, with the total energy of the
 // diagnostics (kinetic + vdW + elastic k delta^2 / 4) taken at every step, also
 // at the deepest overlap, where the elastic term holds nearly all of it: an
 // elastic energy off by any factor (k delta^2 / 2, say) or a vdW potential that
 // does not continue F(h_min) inside the contact would break the bound there.
 TEST(TwoSphere, TotalEnergyHoldsAtEveryStepInsideTheContact) {
-  SphereStore s;
-  const double x2 = -(2 * r0 + r0);  // surface gap r0, head on
-  s.add({0, 0, 0}, r0, rho);
-  s.add({x2, 0, 0}, r0, rho);
-  const double v = 50.0;
-  s.vel[0] = {-v / 2, 0, 0};
-  s.vel[1] = {v / 2, 0, 0};
   EngineConfig cfg;
   cfg.exact_pairs = true;
   cfg.contact.k_out_over_k_in = 1.0;
   cfg.contact.sliding = false;
   cfg.contact.rolling = false;
-  Engine e(s, resolve(cfg, s, v));
-  const double e0 = e.diagnostics().total();
-  const double kin0 = e.diagnostics().kinetic();
-  double worst = 0.0, elastic_peak = 0.0;
-  std::uint64_t in_contact = 0;
-  e.run(static_cast<std::uint64_t>(4.0 * r0 / v / e.settings().dt), 1, [&](const Engine& en) {
-    const Diagnostics d = en.diagnostics();
-    if (d.contacts > 0) {
-      ++in_contact;
-      worst = std::max(worst, std::abs(d.total() - e0));
-      elastic_peak = std::max(elastic_peak, d.potential_elastic);
-    }
-    return false;
-  });
-  ASSERT_GT(in_contact, 100u) << "the pair never stayed in contact";
-  EXPECT_GT(elastic_peak, 0.9 * kin0) << "the contact never stored the collision's energy";
+  const ContactEnergies c = energies_through_contact(cfg, 0.0);
+  ASSERT_GT(c.steps_in_contact, 100u) << "the pair never stayed in contact";
+  EXPECT_GT(c.elastic_peak, 0.9 * c.kinetic0) << "the contact never stored the collision's energy";
   // the one-off error of the force's kink at contact onset, at c = 0.01 (above)
-  EXPECT_LT(worst, 2e-5 * std::abs(e0));
+  EXPECT_LT(c.worst, 2e-5 * std::abs(c.e0));
 }
 
 // The spring sliding law without dissipation (k_out = k_in: no tangential
@@ -129,36 +144,17 @@ TEST(TwoSphere, TotalEnergyHoldsAtEveryStepInsideTheContact) {
 // total with it must hold at every step in contact as well (measured: within
 // 1.4e-3 of the spring's peak energy, 2.5e-5 of the total, at c = 0.01).
 TEST(TwoSphere, SpringLawEnergyHoldsAtEveryStepOfAnObliqueContact) {
-  SphereStore s;
-  const double b = 0.5 * r0;  // impact parameter
-  s.add({0, 0, 0}, r0, rho);
-  s.add({-std::sqrt(9.0 * r0 * r0 - b * b), b, 0}, r0, rho);  // surface gap r0 along the line
-  const double v = 50.0;
-  s.vel[0] = {-v / 2, 0, 0};
-  s.vel[1] = {v / 2, 0, 0};
   EngineConfig cfg;
   cfg.exact_pairs = true;
   cfg.contact.k_out_over_k_in = 1.0;
   cfg.contact.sliding_law = SlidingLaw::spring;
   cfg.contact.mu_s = 1e6;
   cfg.contact.rolling = false;
-  Engine e(s, resolve(cfg, s, v));
-  const double e0 = e.diagnostics().total();
-  double worst = 0.0, spring_peak = 0.0;
-  std::uint64_t in_contact = 0;
-  e.run(static_cast<std::uint64_t>(4.0 * r0 / v / e.settings().dt), 1, [&](const Engine& en) {
-    const Diagnostics d = en.diagnostics();
-    if (d.contacts > 0) {
-      ++in_contact;
-      worst = std::max(worst, std::abs(d.total() - e0));
-      spring_peak = std::max(spring_peak, d.potential_spring);
-    }
-    return false;
-  });
-  ASSERT_GT(in_contact, 100u) << "the pair never stayed in contact";
-  EXPECT_GT(spring_peak, 0.01 * std::abs(e0)) << "the tangential spring never held energy";
-  EXPECT_LT(worst, 0.02 * spring_peak) << "worst " << worst << " spring peak " << spring_peak << " e0 " << e0;
-  EXPECT_LT(worst, 1e-4 * std::abs(e0)) << "worst " << worst << " spring peak " << spring_peak << " e0 " << e0;
+  const ContactEnergies c = energies_through_contact(cfg, 0.5 * r0);
+  ASSERT_GT(c.steps_in_contact, 100u) << "the pair never stayed in contact";
+  EXPECT_GT(c.spring_peak, 0.01 * std::abs(c.e0)) << "the tangential spring never held energy";
+  EXPECT_LT(c.worst, 0.02 * c.spring_peak) << "worst " << c.worst << " spring peak " << c.spring_peak;
+  EXPECT_LT(c.worst, 1e-4 * std::abs(c.e0)) << "worst " << c.worst << " e0 " << c.e0;
 }
 
 TEST(TwoSphere, EnergyErrorIsSecondOrderInTimeStep) {
@@ -234,15 +230,7 @@ TEST(TwoSphere, SlidingFrictionDeceleratesAtThePredictedRate) {
 }
 
 TEST(TwoSphere, BadSetupNamesTheKey) {
-  // the key of the ConfigError that run_pair_collision throws, or "" if none
-  auto key_of = [](const PairSetup& s) -> std::string {
-    try {
-      run_pair_collision(s);
-    } catch (const ConfigError& e) {
-      return e.key();
-    }
-    return "";
-  };
+  auto key_of = [](const PairSetup& s) { return test::config_error_key([&] { run_pair_collision(s); }); };
   PairSetup s;
   s.r2 = -1e-5;
   EXPECT_EQ(key_of(s), "r2");

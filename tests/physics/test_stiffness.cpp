@@ -5,6 +5,7 @@
 #include "core/error.hpp"
 #include "physics/stiffness.hpp"
 #include "state/sphere_store.hpp"
+#include "support/config_error_key.hpp"
 
 using namespace dustagg;
 
@@ -39,14 +40,7 @@ TEST(ContactParamsValidation, NamesTheKey) {
     EXPECT_EQ(e.key(), "contact.k_out_over_k_in");
     EXPECT_NE(std::string(e.what()).find("k_out may not exceed k_in"), std::string::npos);
   }
-  auto key_of = [](const ContactParams& q) -> std::string {
-    try {
-      validate(q);
-    } catch (const ConfigError& e) {
-      return e.key();
-    }
-    return "";
-  };
+  auto key_of = [](const ContactParams& q) { return test::config_error_key([&] { validate(q); }); };
   p = ContactParams{};
   EXPECT_EQ(key_of(p), "");
   p.h_min = std::nan("");
