@@ -7,5 +7,6 @@ scripts/setup.sh
 cmake --preset release >/dev/null
 cmake --build --preset release
 mkdir -p out
-./build/release/dustagg grow configs/default.toml
+# --resume: an interrupted run goes on, a finished one is kept
+./build/release/dustagg grow configs/default.toml --resume
 ./build/release/dustagg metrics out/default_N30.txt
