@@ -139,7 +139,8 @@ TEST(CliMetrics, BadInputFailsWithFileAndLine) {
   // a file of every stage of a growth is not one aggregate
   const auto stages = dir / "dustagg_metrics_stages.txt";
   std::ofstream(stages) << "# stage x y z r\n1 0 0 0 1\n2 0 0 0 1\n2 2 0 0 1\n";
-  const auto st = run("'" + stages.string() + "'");
+  const std::string quoted = std::string("'") + stages.string() + "'";
+  const auto st = run(quoted);
   std::filesystem::remove(stages);
   EXPECT_EQ(st.rc, 2);
   EXPECT_TRUE(st.out.empty()) << st.out;
