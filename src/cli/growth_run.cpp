@@ -70,9 +70,6 @@ struct Checkpoint {
 // growth itself (then there is nothing left to do). Errors about it name the option.
 enum class Source { checkpoint, extension, finished };
 const char* continuation_option(Source from) { return from == Source::extension ? "--extend" : "--resume"; }
-const char* continuation_option(bool extension) {
-  return continuation_option(extension ? Source::extension : Source::checkpoint);
-}
 
 // A grown state and its sidecar, checked against this run's configuration.
 Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, double density, Source from) {
@@ -168,7 +165,7 @@ Checkpoint load_extension(const std::string& path, const GrowthRunOptions& opt, 
 // them one ahead, never behind).
 LibraryAggregate checkpointed_stages(const std::string& from, const std::string& stages_path, const GrowthState& st,
                                      bool extension) {
-  const std::string key = continuation_option(extension);
+  const std::string key = continuation_option(extension ? Source::extension : Source::checkpoint);
   if (extension)
     throw ConfigError(key, "\"" + from + "\"", "cannot extend a growth that keeps every stage; grow it again");
   if (!std::filesystem::exists(stages_path))

@@ -40,14 +40,7 @@ SphereStore read_aggregate_state(const std::string& path, double density) {
       throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a dustagg state file (" +
                                             aggregate_columns + ")");
   // every value of a state is finite, and a body id a whole number >= -1
-  // (the reader checks only the positions and radii)
-  auto value = [&](const char* name, std::size_t i) {
-    const double v = t.values[col.at(name)][i];
-    if (!std::isfinite(v))
-      throw AggregateFileError(path, t.line[i], std::string("column '") + name + "': " + number_text(v) +
-                                                    " is not a finite number");
-    return v;
-  };
+  auto value = [&](const char* name, std::size_t i) { return finite_value(t, path, name, i); };
   SphereStore s;
   s.reserve(t.x.size());
   for (std::size_t i = 0; i < t.x.size(); ++i) {

@@ -9,6 +9,8 @@
 #include <optional>
 #include <string_view>
 
+#include "core/error.hpp"
+
 namespace dustagg::io {
 
 namespace {
@@ -212,6 +214,16 @@ AggregateText read_aggregate_text(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw AggregateFileError(path, 0, "cannot open file");
   return parse_aggregate_text(in, path);
+}
+
+double finite_value(const AggregateText& t, const std::string& path, const char* name, std::size_t i) {
+  const auto c = std::find(t.columns.begin(), t.columns.end(), name);
+  if (c == t.columns.end()) throw AggregateFileError(path, 1, std::string("column '") + name + "' missing");
+  const double v = t.values[static_cast<std::size_t>(c - t.columns.begin())][i];
+  if (!std::isfinite(v))
+    throw AggregateFileError(path, t.line[i], std::string("column '") + name + "': " + number_text(v) +
+                                                  " is not a finite number");
+  return v;
 }
 
 }  // namespace dustagg::io

@@ -54,6 +54,11 @@ struct AggregateText {
 // Reads a file; `path` is used in error messages.
 AggregateText read_aggregate_text(const std::string& path);
 
+// Column `name` of sphere i, which must be there and finite (the reader
+// checks only the positions and radii); otherwise an AggregateFileError
+// naming the file's line and the column. `path` as in the messages above.
+double finite_value(const AggregateText& t, const std::string& path, const char* name, std::size_t i);
+
 // Parses a stream; `name` stands for the file in error messages.
 AggregateText parse_aggregate_text(std::istream& in, const std::string& name);
 

@@ -91,10 +91,9 @@ void Config::set_string(const std::string& key, const std::string& value) {
   put(key, toml::value<std::string>(value), value);
 }
 
-void Config::put(const std::string& key, toml::node&& v, const std::string& shown) {
+void Config::put(const std::string& key, toml::node&& v, const std::string& value) {
   if (source_ == "<defaults>") source_ = "--set";
   else if (source_.find("--set") == std::string::npos) source_ += " or --set";
-  const std::string& value = shown;
   const auto parts = split_key(key);
   toml::table* t = &table_;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {

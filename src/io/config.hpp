@@ -44,7 +44,7 @@ class Config {
   const std::set<std::string, std::less<>>& asked() const { return asked_; }
 
  private:
-  void put(const std::string& key, toml::node&& value, const std::string& shown);
+  void put(const std::string& key, toml::node&& v, const std::string& value);  // value: as shown in errors
   const toml::node* find(const std::string& key) const;
   void remember(const std::string& key, const toml::node& value);
 

@@ -1,6 +1,5 @@
 #include "io/library_file.hpp"
 
-#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -46,13 +45,7 @@ LibraryAggregate read_library_aggregate(const std::string& path) {
   for (std::size_t c = 0; c < t.columns.size(); ++c) col[t.columns[c]] = c;
   for (const char* name : {"stage", "vx", "vy", "vz", "wx", "wy", "wz"})
     if (!col.count(name)) throw AggregateFileError(path, 1, std::string("column '") + name + "' missing: not a library file");
-  auto value = [&](const char* name, std::size_t i) {
-    const double v = t.values[col[name]][i];
-    if (!std::isfinite(v))
-      throw AggregateFileError(path, t.line[i], std::string("column '") + name + "': " + number_text(v) +
-                                                    " is not a finite number");
-    return v;
-  };
+  auto value = [&](const char* name, std::size_t i) { return finite_value(t, path, name, i); };
   LibraryAggregate a;
   for (std::size_t i = 0; i < t.x.size(); ++i) {
     // the stage of each sphere: the current one, or the next (they count up from 1, each one whole)
