@@ -92,8 +92,7 @@ void Config::set_string(const std::string& key, const std::string& value) {
 }
 
 void Config::put(const std::string& key, toml::node&& v, const std::string& value) {
-  if (source_ == "<defaults>") source_ = "--set";
-  else if (source_.find("--set") == std::string::npos) source_ += " or --set";
+  overridden_.insert(key);
   const auto parts = split_key(key);
   toml::table* t = &table_;
   for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
@@ -189,6 +188,15 @@ std::string Config::string(const std::string& key, const std::string& fallback) 
   return v;
 }
 
+// " in FILE" or " in --set": where `key` came from (a value set on the command
+// line may be a table, so a key below a set one came from there too).
+std::string Config::where(const std::string& key) const {
+  for (const auto& k : overridden_)
+    if (key == k || (key.size() > k.size() && key.compare(0, k.size(), k) == 0 && key[k.size()] == '.'))
+      return " in --set";
+  return source_ == "<defaults>" ? "" : " in " + source_;
+}
+
 void Config::reject_unknown() const {
   std::vector<std::string> leaves;
   collect_leaves(table_, "", leaves);
@@ -204,7 +212,7 @@ void Config::reject_unknown() const {
         known += a;
       }
     }
-    throw ConfigError(key, "unknown key" + std::string(source_.empty() ? "" : " in " + source_) +
+    throw ConfigError(key, "unknown key" + where(key) +
                                (known.empty() ? "" : "; known keys here: " + known));
   }
 }

@@ -47,10 +47,12 @@ class Config {
   void put(const std::string& key, toml::node&& v, const std::string& value);  // value: as shown in errors
   const toml::node* find(const std::string& key) const;
   void remember(const std::string& key, const toml::node& value);
+  std::string where(const std::string& key) const;
 
   toml::table table_;
   toml::table resolved_;
   std::set<std::string, std::less<>> asked_;
+  std::set<std::string, std::less<>> overridden_;  // keys given by set() or set_string()
   std::string source_ = "<defaults>";
 };
 

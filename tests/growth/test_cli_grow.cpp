@@ -641,6 +641,7 @@ TEST(CliGrow, BadConfigurationIsAClearError) {
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("growth.NN"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("bad.toml"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("--set"), std::string::npos) << "--out is not where the key came from:\n" << r.out;
   // a config file that does not exist is named
   r = run_dustagg("grow " + dir.file("absent.toml") + " --quiet --out " + out);
   EXPECT_NE(r.rc, 0) << r.out;

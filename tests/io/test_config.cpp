@@ -89,3 +89,40 @@ TEST(Config, SetRejectsMalformedAssignment) {
   c.set("engine.pair_search=exact");  // bare word: a string
   EXPECT_TRUE(read_engine_config(c).exact_pairs);
 }
+
+namespace {
+std::string unknown_key_message(Config& c) {
+  read_engine_config(c);
+  try {
+    c.reject_unknown();
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(Config, UnknownKeyNamesWhereItCameFrom) {
+  // from the file, even when other keys were set on the command line
+  Config a = Config::from_string("[contact]\nmu_z = 0.1\n", "run.toml");
+  a.set("contact.mu_s=0.2");
+  a.set_string("engine.pair_search", "exact");
+  std::string m = unknown_key_message(a);
+  EXPECT_NE(m.find("'contact.mu_z': unknown key in run.toml"), std::string::npos) << m;
+  EXPECT_EQ(m.find("--set"), std::string::npos) << m;
+  // from --set, a key or a table of keys
+  Config b = Config::from_string("[contact]\nmu_s = 0.1\n", "run.toml");
+  b.set("contact.mu_z=0.1");
+  m = unknown_key_message(b);
+  EXPECT_NE(m.find("'contact.mu_z': unknown key in --set"), std::string::npos) << m;
+  EXPECT_EQ(m.find("run.toml"), std::string::npos) << m;
+  Config t;
+  t.set("contact={mu_s=0.2, mu_y=1}");
+  m = unknown_key_message(t);
+  EXPECT_NE(m.find("'contact.mu_y': unknown key in --set"), std::string::npos) << m;
+  // a key that only shares the prefix of a set one came from the file
+  Config p = Config::from_string("[contact]\nmu_s_x = 0.1\n", "run.toml");
+  p.set("contact.mu_s=0.2");
+  m = unknown_key_message(p);
+  EXPECT_NE(m.find("'contact.mu_s_x': unknown key in run.toml"), std::string::npos) << m;
+}
