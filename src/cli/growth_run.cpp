@@ -63,6 +63,13 @@ struct Checkpoint {
   GrowthState state;
   double wall = 0.0;  // wall time of the runs that made it [s]
   std::optional<double> cpu;  // their CPU time [s]; unknown for checkpoints of builds that did not record it
+  std::string path;  // the file it was read from
+};
+
+// A state and sidecar that are not of one stage (a crash between their two
+// renames), or a sidecar that is not one: the checkpoint before it may be whole.
+struct TornState : ConfigError {
+  using ConfigError::ConfigError;
 };
 
 // Where a run's starting state comes from: its own checkpoint (--resume), a
@@ -80,9 +87,9 @@ Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, doub
   const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
   if (j.is_discarded() || !j.is_object() || !j.contains("config") || !j.contains("projectiles_used") ||
       !j.contains("collisions"))
-    throw ConfigError(key, "\"" + path + ".json\"",
-                      "is not the sidecar of a dustagg growth (not JSON, or config, projectiles_used or collisions "
-                      "missing): torn by a crash or another file; remove it and " + path + " to start again");
+    throw TornState(key, "\"" + path + ".json\"",
+                    "is not the sidecar of a dustagg growth (not JSON, or config, projectiles_used or collisions "
+                        "missing): torn by a crash or another file; remove it and " + path + " to start again");
   nlohmann::json here = opt.config, there = j.at("config");
   if (extension)  // the target and the output may differ; nothing random depends on them
     for (nlohmann::json* c : {&here, &there}) {
@@ -102,6 +109,7 @@ Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, doub
                       std::string(what) + " was made with a different configuration (" + d->path + " is " + d->a +
                           " here, " + d->b + there_name + allowed);
   Checkpoint cp;
+  cp.path = path;
   GrowthState& st = cp.state;
   cp.wall = j.value("wall_time_s", 0.0);
   if (const auto cpu = j.find("cpu_time_s"); cpu != j.end() && cpu->is_number()) cp.cpu = cpu->get<double>();
@@ -112,17 +120,28 @@ Checkpoint load_state(const std::string& path, const GrowthRunOptions& opt, doub
   // atomic writes leaves them apart)
   const auto m = j.at("config").at("growth").at("M").get<std::size_t>();
   if (st.aggregate.size() != st.projectiles_used * m || st.records.size() + 1 != st.projectiles_used)
-    throw ConfigError(key, "\"" + path + "\"",
-                      "its state (" + std::to_string(st.aggregate.size()) + " spheres) and metadata (" +
-                          std::to_string(st.projectiles_used) +
-                          " projectiles) disagree: it was torn by a crash; remove it and start again");
+    throw TornState(key, "\"" + path + "\"",
+                    "its state (" + std::to_string(st.aggregate.size()) + " spheres) and metadata (" +
+                        std::to_string(st.projectiles_used) +
+                        " projectiles) disagree: it was torn by a crash; remove it and start again");
   return cp;
 }
 
+// The checkpoint, or the one before it where a crash tore it (write_checkpoint).
 std::optional<Checkpoint> load_checkpoint(const std::string& partial, const GrowthRunOptions& opt, double density) {
   namespace fs = std::filesystem;
   if (!fs::exists(partial) || !fs::exists(partial + ".json")) return std::nullopt;
-  return load_state(partial, opt, density, Source::checkpoint);
+  try {
+    return load_state(partial, opt, density, Source::checkpoint);
+  } catch (const TornState& torn) {
+    const std::string prev = io::previous_checkpoint(partial);
+    if (!fs::exists(prev) || !fs::exists(prev + ".json")) throw;
+    Checkpoint cp = load_state(prev, opt, density, Source::checkpoint);
+    if (!opt.quiet)
+      std::fprintf(stderr, "%s %s\n%s going on from the checkpoint before it, %s\n", opt.label.c_str(), torn.what(),
+                   opt.label.c_str(), prev.c_str());
+    return cp;
+  }
 }
 
 // With --resume and no checkpoint: the finished growth of this configuration
@@ -220,7 +239,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const bool extending = !cp && !opt.extend.empty();
   if (extending) cp = load_extension(opt.extend, opt, plan, g.engine.density);
   if (cp) {
-    const std::string& from = extending ? opt.extend : partial;
+    const std::string& from = cp->path;
     if (keep_stages) res.stages = checkpointed_stages(from, stages_partial, cp->state, extending);
     resume = std::move(cp->state);
     wall_before = cp->wall;
@@ -232,6 +251,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   }
 
   const std::size_t first_record = resume ? resume->records.size() : 0;  // collisions before this run (ETA)
+  // the checkpoint on disk is whole, so the next one may keep it as the previous one
+  bool checkpoint_whole = !cp || cp->path != io::previous_checkpoint(partial);
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -239,8 +260,10 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     if (st.projectiles_used < plan.C) {
       // the stages go first, so that they are never behind the state
       if (keep_stages) io::write_library_stages(stages_partial, res.stages, g.engine.density);
-      io::write_aggregate(partial, st.aggregate,
-                          metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false));
+      io::write_checkpoint(partial, st.aggregate,
+                           metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false),
+                           checkpoint_whole);
+      checkpoint_whole = true;
     }
     if (st.records.size() <= first_record) return;  // no collision of this run yet
     if (!opt.quiet) {
@@ -300,6 +323,9 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
 
 void remove_checkpoint(const std::string& output) {
   const std::string partial = output + ".partial";
+  const std::string prev = io::previous_checkpoint(partial);
+  std::filesystem::remove(prev);  // first: only ever wanted beside a torn checkpoint
+  std::filesystem::remove(prev + ".json");
   std::filesystem::remove(partial);
   std::filesystem::remove(partial + ".json");
   std::filesystem::remove(partial + ".stages");

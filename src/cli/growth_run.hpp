@@ -1,7 +1,8 @@
 #pragma once
 // Running one growth for the CLI: progress lines on stderr, a checkpoint after
 // every stage (PATH.partial + .json, atomic; with every stage kept also
-// PATH.partial.stages, in the library format), resume from it, continue a
+// PATH.partial.stages, in the library format; the one before it kept as
+// PATH.partial.prev + .json, for a crash that tears it), resume from it, continue a
 // smaller growth of the same configuration (--extend), and the final
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
 #include <chrono>
@@ -67,7 +68,8 @@ struct GrowthStopped : std::runtime_error {
 // returned as it is (finished_before).
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages);
 
-// Removes the checkpoint of the growth into `output` (OUT.partial, its .json and .stages).
+// Removes the checkpoint of the growth into `output` (OUT.partial, its .json
+// and .stages, and the previous one, OUT.partial.prev and its .json).
 void remove_checkpoint(const std::string& output);
 
 }  // namespace dustagg::cli

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <map>
 
@@ -29,6 +30,20 @@ void write_aggregate(const std::string& path, const SphereStore& s, const nlohma
   // is, and check them against each other.
   const std::string state = format_aggregate(s), meta = metadata.dump(2) + "\n";
   write_files_atomically({{path, state}, {path + ".json", meta}});
+}
+
+void write_checkpoint(const std::string& path, const SphereStore& s, const nlohmann::ordered_json& metadata,
+                      bool keep_previous) {
+  namespace fs = std::filesystem;
+  if (keep_previous && fs::exists(path) && fs::exists(path + ".json")) {
+    const std::string prev = previous_checkpoint(path);
+    std::error_code ec;
+    for (const std::string& p : {prev + ".json", prev}) fs::remove(p, ec);  // a crash here leaves PATH whole
+    fs::create_hard_link(path, prev, ec);
+    if (!ec) fs::create_hard_link(path + ".json", prev + ".json", ec);
+    if (ec) fs::remove(prev, ec);  // no pair rather than half of one
+  }
+  write_aggregate(path, s, metadata);
 }
 
 SphereStore read_aggregate_state(const std::string& path, double density) {

@@ -603,6 +603,52 @@ TEST(CliGrow, InconsistentCheckpointIsNotSilentlyResumed) {
   EXPECT_EQ(read_bytes(out + ".partial") + read_bytes(out + ".partial.json"), before);
 }
 
+// Spheres in a state file: its lines that are not the header.
+std::size_t sphere_lines(const std::string& path) {
+  std::ifstream in(path);
+  std::size_t n = 0;
+  for (std::string line; std::getline(in, line);) n += !line.empty() && line[0] != '#';
+  return n;
+}
+
+// A crash between the two renames of a checkpoint leaves the new state beside
+// the old metadata. The checkpoint before it (OUT.partial.prev + .json, hard
+// links) is whole: --resume says so and goes on from it, to the same
+// aggregate as an uninterrupted run, and does not keep the torn pair as the
+// previous one.
+TEST(CliGrow, ACheckpointTornByACrashGoesOnFromTheOneBeforeIt) {
+  TempDir dir("cli_torn_prev");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("t.txt");
+  const std::string args = "grow --N 6 --seed 11 ";
+  CommandResult r = run_dustagg(args + "--quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg(args + "--quiet --stop-after 0 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  const std::string partial = out + ".partial", prev = partial + ".prev";
+  ASSERT_EQ(read_json(partial + ".json")["projectiles_used"].get<int>(), 2);
+  ASSERT_TRUE(fs::exists(prev) && fs::exists(prev + ".json")) << "no previous checkpoint kept";
+  EXPECT_EQ(read_json(prev + ".json")["projectiles_used"].get<int>(), 1);
+  EXPECT_EQ(sphere_lines(prev), 1u);
+
+  // the tear: the new state (2 spheres) beside the old metadata (1 projectile)
+  fs::copy_file(prev + ".json", partial + ".json", fs::copy_options::overwrite_existing);
+  ASSERT_EQ(sphere_lines(partial), 2u);
+  r = run_dustagg(args + "--stop-after 0 --resume --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("disagree: it was torn by a crash"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("going on from the checkpoint before it, " + prev), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("resuming from " + prev + " after 1 of 6 projectiles"), std::string::npos) << r.out;
+  // the previous pair is whole still (the torn one was not kept in its place)
+  EXPECT_EQ(read_json(partial + ".json")["projectiles_used"].get<int>(), 2);
+  EXPECT_EQ(read_json(prev + ".json")["projectiles_used"].get<std::size_t>(), sphere_lines(prev));
+
+  r = run_dustagg(args + "--quiet --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "going on from the previous checkpoint changed the aggregate";
+  for (const std::string& f : {partial, partial + ".json", prev, prev + ".json"})
+    EXPECT_FALSE(fs::exists(f)) << f << " left behind";
+}
+
 // Every bad input exits with code 2 and names the key (or file).
 TEST(CliGrow, BadConfigurationIsAClearError) {
   TempDir dir("cli_bad");
