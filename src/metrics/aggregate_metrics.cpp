@@ -91,7 +91,7 @@ std::vector<NamedMetric> metrics_table(const StructureMetrics& m) {
       {"b_over_a", m.b_over_a, K::real, "", "axis ratio b/a"},
       {"c_over_a", m.c_over_a, K::real, "", "axis ratio c/a"},
       {"P_abc", m.P_abc, K::real, "", "equivalent-ellipsoid porosity 1 - a_eff^3/(abc)"},
-      {"R_g", m.R_g, K::real, "cm", "radius of gyration"},
+      {"R_g", m.R_g, K::real, "cm", "radius of gyration (of the convention: solid includes each sphere's own 0.6 r^2)"},
       {"R_KBM", m.R_KBM, K::real, "cm", "sqrt(5/3) R_g"},
       {"P_KBM", m.P_KBM, K::real, "", "gyration-radius porosity 1 - (a_eff/R_KBM)^3"},
       {"mean_area", m.mean_area, K::real, "cm^2", "orientation-averaged projected area <A>"},
