@@ -88,8 +88,7 @@ void run(const LibraryArgs& a) {
       if (!a.quiet) std::fprintf(stderr, "[library] %s exists, kept\n", path.c_str());
       // what a run killed right after writing it may have left
       remove_checkpoint(path + ".final");
-      fs::remove(path + ".final.json");
-      fs::remove(path + ".final");
+      for (const char* f : {".final.json", ".final", ".final.stages.txt"}) fs::remove(path + f);
       continue;
     }
     io::GrowthConfig gk = g;
@@ -125,8 +124,7 @@ void run(const LibraryArgs& a) {
     io::write_library_stages(path, r.stages, g.engine.density);
     // only now that aggregate k is in the library: a run killed before this resumes from the checkpoint
     remove_checkpoint(gk.output);
-    fs::remove(gk.output + ".json");
-    fs::remove(gk.output);
+    for (const char* f : {".json", "", ".stages.txt"}) fs::remove(gk.output + f);  // (.stages.txt: output.snapshots)
   }
 }
 

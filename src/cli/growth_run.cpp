@@ -292,7 +292,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     const auto stop = [&](const std::string& why) {
       throw GrowthStopped("stopped (" + why + ") after " + std::to_string(st.projectiles_used) + " of " +
                           std::to_string(plan.C) + " projectiles; the checkpoint " + partial +
-                          " is kept: the same command continues it (dustagg grow with --resume)");
+                          " is kept: the same command" + (opt.resume ? "" : " with --resume") + " continues it");
     };
     char msg[160];
     if (opt.stop_after) {

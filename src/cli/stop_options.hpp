@@ -27,7 +27,7 @@ inline CLI::Validator seconds_validator() {
 inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::optional<double>& before) {
   sub->add_option("--stop-after", after,
                   "stop after the first collision that ends with SECONDS of wall time used, keeping the "
-                  "checkpoint (exit status 3; continue with --resume): for batch jobs with a time limit")
+                  "checkpoint (exit status 3; run again to continue: grow with --resume): for batch jobs with a time limit")
       ->type_name("SECONDS")
       ->check(detail::seconds_validator());
   sub->add_option("--stop-before", before,

@@ -9,6 +9,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -348,7 +349,7 @@ void expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file(const s
     ++stops;
     EXPECT_NE(r.out.find("stopped (" + option + " 0 s"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("after " + std::to_string(stops + 1) + " of 6 projectiles"), std::string::npos) << r.out;
-    EXPECT_NE(r.out.find("--resume"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("is kept: the same command continues it"), std::string::npos) << r.out;  // it has --resume
     ASSERT_TRUE(fs::exists(out + ".partial")) << "no checkpoint kept";
     EXPECT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), stops + 1);
     EXPECT_FALSE(fs::exists(out)) << "a stopped run wrote the final file";
@@ -387,6 +388,7 @@ TEST(CliGrow, AnUnfinishedRunsCheckpointIsNotOverwrittenWithoutResume) {
   const std::string out = dir.file("s.txt");
   CommandResult r = run_dustagg("grow --N 5 --seed 3 --quiet --stop-after 0 --out " + out);
   ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("is kept: the same command with --resume continues it"), std::string::npos) << r.out;
   const std::string before = read_bytes(out + ".partial") + read_bytes(out + ".partial.json");
   r = run_dustagg("grow --N 5 --seed 3 --quiet --out " + out);
   EXPECT_EQ(r.rc, 2) << r.out;
@@ -821,6 +823,8 @@ TEST(CliGrow, LibraryStoppedPartwayResumesTheAggregateInProgress) {
     if (stops > 1) {
       EXPECT_NE(r.out.find("resuming from"), std::string::npos) << r.out;
     }
+    // library has no --resume: the same command goes on
+    EXPECT_NE(r.out.find("is kept: the same command continues it"), std::string::npos) << r.out;
     const std::string partial = (stops <= 2 ? io::library_aggregate_path(lib, 0) : io::library_aggregate_path(lib, 1)) +
                                 ".final.partial";
     ASSERT_TRUE(fs::exists(partial + ".stages")) << r.out;
@@ -921,6 +925,21 @@ TEST(CliGrow, AnUnfinishedLibraryIsAnErrorNamingTheMissingAggregate) {
   ASSERT_EQ(r.rc, 0) << r.out;
   r = run_dustagg("grow --N 4 --M 2 --seed 1 --quiet --library " + lib + " --out " + out);
   EXPECT_EQ(r.rc, 0) << r.out;
+}
+
+// A library leaves its aggregates and nothing of the growths behind them,
+// output.snapshots (the growth's own stage file) included.
+TEST(CliGrow, LibraryLeavesOnlyItsFiles) {
+  TempDir dir("cli_lib_files");
+  const std::string lib = dir.file("lib");
+  const CommandResult r = run_dustagg("library " + lib + " --count 2 --size 3 --seed 2 --quiet --set output.snapshots=true");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(lib)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  const std::vector<std::string> expected{"aggregate_001.txt", "aggregate_001.txt.json", "aggregate_002.txt",
+                                          "aggregate_002.txt.json", "library.json"};
+  EXPECT_EQ(names, expected);
 }
 
 TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
