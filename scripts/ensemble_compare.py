@@ -6,11 +6,17 @@ configuration (each variant: a list of `key=value` overrides for
 `dustagg grow --set`), then compares the distributions of the structure
 metrics (P_abc, P_KBM, A, S, coordination) between A and B: mean and standard
 error of each, their difference in units of the combined standard error, and
-the two-sample Kolmogorov-Smirnov statistic with its asymptotic p-value.
-Both ensembles use the same seeds, and a seed fixes a growth's first random
-draws, so the report also gives the difference paired by seed (mean of the
-per-seed differences over its standard error) and the correlation r of A
-and B across seeds: where r > 0 the paired test is the more sensitive.
+the two-sample Kolmogorov-Smirnov statistic D with its permutation p-value
+(the pooled values relabelled at random; exact for the ties of a discrete
+metric such as the coordination number, where the asymptotic Kolmogorov
+p-value is far too high). Both ensembles use the same seeds, and a seed
+fixes a growth's first random draws, so the report also gives the
+difference paired by seed (mean of the per-seed differences over its
+standard error) with its sign-flip permutation p-value, and the correlation
+r of A and B across seeds: where r > 0 the paired test is the more
+sensitive. The permutations use a fixed random stream, so a report is
+reproducible; `--report-only` rewrites a report from existing runs and
+grows nothing.
 
 Used for the validation studies of the settle criterion (settle vs fixed
 duration) and of the time-step factor c. Finished runs are kept, so an
@@ -44,22 +50,40 @@ import numpy as np
 METRICS = ["P_abc", "P_KBM", "A", "S", "coordination"]
 
 
-def ks_2samp(a, b):
-    """Two-sample KS statistic and asymptotic p-value (Kolmogorov distribution)."""
+PERMUTATIONS = 20000
+
+
+def ks_statistic(a, b):
+    """Two-sample KS statistic D: the largest gap between the empirical CDFs."""
     a, b = np.sort(a), np.sort(b)
     grid = np.concatenate([a, b])
     cdf_a = np.searchsorted(a, grid, side="right") / len(a)
     cdf_b = np.searchsorted(b, grid, side="right") / len(b)
-    d = float(np.max(np.abs(cdf_a - cdf_b)))
-    if d == 0.0:
-        return d, 1.0
-    n = len(a) * len(b) / (len(a) + len(b))
-    lam = (math.sqrt(n) + 0.12 + 0.11 / math.sqrt(n)) * d
-    p = 2.0 * sum((-1) ** (k - 1) * math.exp(-2.0 * k * k * lam * lam) for k in range(1, 101))
-    return d, min(max(p, 0.0), 1.0)
+    return float(np.max(np.abs(cdf_a - cdf_b)))
 
 
-def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None):
+def ks_permutation(a, b, rng, n_perm=PERMUTATIONS):
+    """KS D and its permutation p-value: the fraction of random relabellings
+    of the pooled values (including the observed one) with D at least as large."""
+    d = ks_statistic(a, b)
+    pooled = np.concatenate([a, b])
+    hits = 1
+    for _ in range(n_perm):
+        x = rng.permutation(pooled)
+        hits += ks_statistic(x[:len(a)], x[len(a):]) >= d - 1e-12
+    return d, hits / (n_perm + 1)
+
+
+def sign_flip_p(diff, rng, n_perm=PERMUTATIONS):
+    """Two-sided p-value of the mean per-seed difference: the fraction of random
+    sign flips of the differences (including none) with |mean| at least as large."""
+    obs = abs(diff.mean())
+    signs = rng.choice([-1.0, 1.0], size=(n_perm, len(diff)))
+    hits = 1 + int(np.sum(np.abs((signs * diff).mean(axis=1)) >= obs - 1e-15 * max(obs, 1e-300)))
+    return hits / (n_perm + 1)
+
+
+def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow=True):
     if patterns:
         tried = [pat.format(seed=seed) for pat in patterns]
         path = next((t for t in tried if os.path.exists(t + ".json")), None)
@@ -76,6 +100,8 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None):
         with open(meta) as f:
             if json.load(f).get("complete"):
                 return path
+    if not grow:
+        sys.exit(f"ensemble_compare: --report-only: {meta} is missing or not complete (variant {variant}, seed {seed})")
     cmd = [binary, "grow", "--N", str(n), "--M", str(m), "--seed", str(seed), "--out", path, "--quiet", "--resume"]
     for o in overrides:
         cmd += ["--set", o]
@@ -104,14 +130,16 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True, help="directory for the runs and the report (report.md)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
+    ap.add_argument("--report-only", action="store_true",
+                    help="rewrite the report from the runs there; grow nothing (a missing run is an error)")
     args = ap.parse_args()
     os.makedirs(args.out, exist_ok=True)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(v, o, s) for s in seeds for v, o in (("A", args.a), ("B", args.b))]
     files = {"A": args.a_files, "B": args.b_files}
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        paths = list(pool.map(lambda t: run_one(args.binary, args.out, t[0], t[1], args.N, args.M, t[2], files[t[0]]),
-                              jobs))
+        paths = list(pool.map(lambda t: run_one(args.binary, args.out, t[0], t[1], args.N, args.M, t[2], files[t[0]],
+                                                not args.report_only), jobs))
     data = {"A": [], "B": []}
     cost = {"A": [0.0, 0], "B": [0.0, 0]}
     for (v, _, _), p in zip(jobs, paths):
@@ -122,9 +150,10 @@ def main():
     lines = [f"# Ensemble comparison, N = {args.N}, M = {args.M}, {args.seeds} seeds (from {args.first_seed})", "",
              f"A: `{' '.join(args.a_files or args.a) or '(defaults)'}`  ",
              f"B: `{' '.join(args.b_files or args.b) or '(defaults)'}`", "",
-             f"Command: `{shlex.join(sys.argv)}`", "",
-             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | paired by seed | r | KS D | KS p |",
-             "|---|---|---|---|---|---|---|---|"]
+             f"Command: `{shlex.join(a for a in sys.argv if a != '--report-only')}`", "",
+             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | paired by seed | paired p | r | KS D | KS p |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    rng = np.random.default_rng(20261220)  # the permutations: a fixed stream, so the report is reproducible
     a, b = np.array(data["A"]), np.array(data["B"])
     for k, name in enumerate(METRICS):
         xa, xb = a[:, k], b[:, k]
@@ -134,10 +163,16 @@ def main():
         ed = diff.std(ddof=1) / math.sqrt(len(diff))
         zp = diff.mean() / ed if ed > 0 else 0.0
         r = float(np.corrcoef(xa, xb)[0, 1]) if xa.std() > 0 and xb.std() > 0 else 0.0
-        d, p = ks_2samp(xa, xb)
+        pp = sign_flip_p(diff, rng) if ed > 0 else 1.0
+        d, p = ks_permutation(xa, xb, rng)
         lines.append(f"| {name} | {xa.mean():.4f} +- {ea:.4f} | {xb.mean():.4f} +- {eb:.4f} | {z:+.2f} | {zp:+.2f} | "
-                     f"{r:+.2f} | {d:.3f} | {p:.3f} |")
-    lines += ["", f"Cost: A {cost['A'][1] / args.seeds:.3g} steps and {cost['A'][0] / args.seeds:.1f} s per aggregate; "
+                     f"{pp:.3f} | {r:+.2f} | {d:.3f} | {p:.3f} |")
+    lines += ["", f"paired p: sign-flip permutation test of the mean per-seed difference; KS p: permutation "
+                  f"p-value of D (the pooled values relabelled); {PERMUTATIONS} random draws each, so a p-value "
+                  f"is known to about +-{2 * math.sqrt(0.25 / PERMUTATIONS):.3f}. z-values refer to the normal "
+                  "distribution; no correction for the 5 metrics compared (at least one of 5 independent ones falls "
+                  "below p = 0.05 by chance in 23% of comparisons of equal ensembles).",
+              "", f"Cost: A {cost['A'][1] / args.seeds:.3g} steps and {cost['A'][0] / args.seeds:.1f} s per aggregate; "
                   f"B {cost['B'][1] / args.seeds:.3g} steps and {cost['B'][0] / args.seeds:.1f} s per aggregate "
                   + ("(wall, as recorded in the files)." if args.a_files and args.b_files
                      else f"(wall, {args.jobs} at a time).")]
