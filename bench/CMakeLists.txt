@@ -9,7 +9,8 @@ target_link_libraries(bench_metrics PRIVATE dustagg_metrics benchmark::benchmark
 add_executable(cutoff_study cutoff_study.cpp)
 target_link_libraries(cutoff_study PRIVATE dustagg_experiments)
 add_executable(bench_engine bench_engine.cpp)
-target_link_libraries(bench_engine PRIVATE dustagg_experiments benchmark::benchmark_main)
+target_link_libraries(bench_engine PRIVATE dustagg_experiments dustagg_io benchmark::benchmark_main)
+target_compile_definitions(bench_engine PRIVATE DUSTAGG_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # the grown aggregates
 add_executable(settle_study settle_study.cpp)
 target_link_libraries(settle_study PRIVATE dustagg_io dustagg_growth)
 add_executable(timestep_study timestep_study.cpp)

@@ -1,11 +1,16 @@
 // Engine speed: particle-steps per second of one force + integrate step on
 // compact and porous aggregates of N = 30, 300 and 1800 spheres, single
 // thread, default configuration (cutoff Verlet list) and the exact all-pairs
-// reference. Run (not part of the tests):
+// reference; and on the three aggregates grown by collisions to N = 100 of
+// the growth benchmark (results/growth_benchmark_runs; grown/1-3: seeds
+// 1-3), what growth runs on. Run (not part of the tests):
 //   build/release/bench/bench_engine --benchmark_counters_tabular=true
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "experiments/test_aggregates.hpp"
+#include "io/aggregate_file.hpp"
 #include "integrator/engine.hpp"
 #include "integrator/engine_config.hpp"
 
@@ -13,14 +18,19 @@ using namespace dustagg;
 
 namespace {
 
+// kind 0: compact, 1: porous (n spheres); 2: grown, seed n's N = 100 aggregate
 SphereStore make(int kind, std::size_t n) {
   if (kind == 0) return compact_fcc_aggregate(n, 1e-5, 2.25);
-  return porous_ballistic_aggregate(n, MonomerRadii{}, 2.25, 1);
+  if (kind == 1) return porous_ballistic_aggregate(n, MonomerRadii{}, 2.25, 1);
+  const std::string runs = std::string(DUSTAGG_SOURCE_DIR) + "/results/growth_benchmark_runs/";
+  const std::string seed = std::to_string(n);
+  return io::read_aggregate_state(
+      runs + (n == 3 ? "kinetic_N100/N100_seed3.txt" : "partial/kinetic/N100_seed" + seed + ".txt"), 2.25);
 }
 
 void engine_steps(benchmark::State& state, int kind, bool exact) {
-  const auto n = static_cast<std::size_t>(state.range(0));
-  SphereStore s = make(kind, n);
+  SphereStore s = make(kind, static_cast<std::size_t>(state.range(0)));
+  const std::size_t n = s.size();
   // give every sphere a small thermal-like velocity so that contacts load and unload
   Rng rng({7});
   for (auto& v : s.vel) v = {rng.normal() * 0.1, rng.normal() * 0.1, rng.normal() * 0.1};
@@ -45,3 +55,4 @@ BENCHMARK_CAPTURE(engine_steps, compact_cutoff, 0, false)->Arg(30)->Arg(300)->Ar
 BENCHMARK_CAPTURE(engine_steps, porous_cutoff, 1, false)->Arg(30)->Arg(300)->Arg(1800)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(engine_steps, compact_exact, 0, true)->Arg(30)->Arg(300)->Arg(1800)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(engine_steps, porous_exact, 1, true)->Arg(30)->Arg(300)->Arg(1800)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(engine_steps, grown_cutoff, 2, false)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond);
