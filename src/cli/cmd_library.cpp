@@ -32,6 +32,14 @@ struct LibraryArgs {
   std::optional<double> stop_after, stop_before;
 };
 
+// Everything the growth of one library aggregate into `output`
+// (aggregate_NNN.txt.final) leaves behind: its checkpoint and its own result
+// files (.stages.txt with output.snapshots).
+void remove_growth_files(const std::string& output) {
+  remove_checkpoint(output);
+  for (const char* f : {".json", "", ".stages.txt"}) std::filesystem::remove(output + f);
+}
+
 void run(const LibraryArgs& a) {
   if (a.count < 1) throw ConfigError("--count", std::to_string(a.count), "must be >= 1");
   if (a.size < 1) throw ConfigError("--size", std::to_string(a.size), "must be >= 1");
@@ -87,8 +95,7 @@ void run(const LibraryArgs& a) {
     if (fs::exists(path)) {
       if (!a.quiet) std::fprintf(stderr, "[library] %s exists, kept\n", path.c_str());
       // what a run killed right after writing it may have left
-      remove_checkpoint(path + ".final");
-      for (const char* f : {".final.json", ".final", ".final.stages.txt"}) fs::remove(path + f);
+      remove_growth_files(path + ".final");
       continue;
     }
     io::GrowthConfig gk = g;
@@ -123,8 +130,7 @@ void run(const LibraryArgs& a) {
     io::write_file_atomically(path + ".json", meta_k.dump(2) + "\n");
     io::write_library_stages(path, r.stages, g.engine.density);
     // only now that aggregate k is in the library: a run killed before this resumes from the checkpoint
-    remove_checkpoint(gk.output);
-    for (const char* f : {".json", "", ".stages.txt"}) fs::remove(gk.output + f);  // (.stages.txt: output.snapshots)
+    remove_growth_files(gk.output);
   }
 }
 
