@@ -1,5 +1,6 @@
 #include "cli/growth_run.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <cstdio>
@@ -253,9 +254,23 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const std::size_t first_record = resume ? resume->records.size() : 0;  // collisions before this run (ETA)
   // the checkpoint on disk is whole, so the next one may keep it as the previous one
   bool checkpoint_whole = !cp || cp->path != io::previous_checkpoint(partial);
+  const auto stop = [&](const std::string& why, std::uint32_t projectiles_used) {
+    throw GrowthStopped("stopped (" + why + ") after " + std::to_string(projectiles_used) + " of " +
+                        std::to_string(plan.C) + " projectiles; the checkpoint " + partial +
+                        " is kept: the same command" + (opt.resume ? "" : " with --resume") + " continues it");
+  };
+  // --stop-before: each stage sets the pace and how many projectiles the
+  // checkpoint holds; the collision after it is weighed at its first check,
+  // where its own time step, and so its steps to the cap, are known
+  double pace = 0.0;  // wall time per particle-step of this run's collisions (0: none yet)
+  std::uint32_t checkpointed = 0;
+  bool weighed = false;  // the collision in progress was weighed already
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    pace = seconds_per_particle_step(st.records, first_record, plan.M, wall);
+    checkpointed = st.projectiles_used;
+    weighed = false;
     if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
     if (st.projectiles_used < plan.C) {
       // the stages go first, so that they are never behind the state
@@ -289,29 +304,36 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       }
     }
     if (st.projectiles_used >= plan.C) return;
-    const auto stop = [&](const std::string& why) {
-      throw GrowthStopped("stopped (" + why + ") after " + std::to_string(st.projectiles_used) + " of " +
-                          std::to_string(plan.C) + " projectiles; the checkpoint " + partial +
-                          " is kept: the same command" + (opt.resume ? "" : " with --resume") + " continues it");
+    // a limit passed: --stop-after's test, and --stop-before's where no
+    // collision can fit (sequential sticking has no collisions to weigh)
+    const auto passed = [&](const char* option, const std::optional<GrowthRunOptions::TimeLimit>& limit) {
+      if (!limit) return;
+      const double used = std::chrono::duration<double>(clock::now() - limit->since).count();
+      if (used < limit->seconds) return;
+      char msg[160];
+      std::snprintf(msg, sizeof msg, "%s %g s, %.1f s used", option, limit->seconds, used);
+      stop(msg, st.projectiles_used);
     };
-    char msg[160];
-    if (opt.stop_after) {
-      const double used = std::chrono::duration<double>(clock::now() - opt.stop_after->since).count();
-      if (used >= opt.stop_after->seconds) {
-        std::snprintf(msg, sizeof msg, "--stop-after %g s, %.1f s used", opt.stop_after->seconds, used);
-        stop(msg);
-      }
-    }
-    if (opt.stop_before) {
-      const double used = std::chrono::duration<double>(clock::now() - opt.stop_before->since).count();
-      const double next = next_collision_seconds_at_cap(st.records, first_record, plan.M, wall, g.collision.max_time);
-      if (used + next > opt.stop_before->seconds) {
-        std::snprintf(msg, sizeof msg, "--stop-before %g s: %.1f s used, the next collision %.1f s at the cap",
-                      opt.stop_before->seconds, used, next);
-        stop(msg);
-      }
-    }
+    passed("--stop-after", opt.stop_after);
+    passed("--stop-before", opt.stop_before);
   };
+  if (opt.stop_before)
+    cb.on_progress = [&](const CollisionCheck& c) {
+      // the first check of the first attempt; a run's first collision has no pace and always runs
+      if (weighed || c.attempt != 0) return;
+      weighed = true;
+      if (pace == 0.0) return;
+      const double used = std::chrono::duration<double>(clock::now() - opt.stop_before->since).count();
+      const double next = static_cast<double>(c.max_steps - std::min(c.steps, c.max_steps)) *
+                          static_cast<double>(c.spheres->size()) * pace;
+      if (used + next > opt.stop_before->seconds) {
+        char msg[200];
+        std::snprintf(msg, sizeof msg,
+                      "--stop-before %g s: %.1f s used, the next collision %.1f s at the cap (dt = %.6g s)",
+                      opt.stop_before->seconds, used, next, c.dt);
+        stop(msg, checkpointed);  // the collision in progress is dropped: the checkpoint is before it
+      }
+    };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
   io::write_aggregate(g.output, res.state.aggregate,

@@ -40,9 +40,10 @@ struct GrowthRunOptions {
   // --stop-after: stop, checkpoint kept, after the first collision that ends
   // with at least the limit's seconds used.
   std::optional<TimeLimit> stop_after;
-  // --stop-before: stop, checkpoint kept, after a collision when the next one,
-  // run to collision.max_time at this run's pace and the recent time steps
-  // (next_collision_seconds_at_cap), would end past the limit.
+  // --stop-before: stop, checkpoint kept, at the first check of a collision
+  // that, run to collision.max_time at its own time step and this run's pace
+  // (seconds_per_particle_step), would end past the limit; the collision is
+  // dropped (the checkpoint is before it).
   std::optional<TimeLimit> stop_before;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };

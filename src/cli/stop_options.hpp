@@ -32,7 +32,7 @@ inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::o
       ->check(detail::seconds_validator());
   sub->add_option("--stop-before", before,
                   "stop, keeping the checkpoint (exit status 3), before a collision that, if it ran to the cap "
-                  "(collision.max_time) at this run's pace and recent time steps, would end past SECONDS of wall "
+                  "(collision.max_time) at its own time step and this run's pace, would end past SECONDS of wall "
                   "time: a batch job's limit less a margin (the first collision of a run always runs)")
       ->type_name("SECONDS")
       ->check(detail::seconds_validator());

@@ -10,8 +10,9 @@
 // tailed (a few run to the cap), so one such collision moves the estimate by
 // about 1/window of itself instead of setting it, as it would if only this
 // run's few collisions counted. A second estimate, for long growths, takes
-// the steps of each collision to come to be the cap's (remaining_seconds_at_cap);
-// next_collision_seconds_at_cap is the next collision's alone (--stop-before).
+// the steps of each collision to come to be the cap's (remaining_seconds_at_cap).
+// --stop-before weighs a collision's own steps to the cap, known once it has
+// started, at seconds_per_particle_step (growth_run.cpp).
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -23,29 +24,30 @@
 
 namespace dustagg {
 
-namespace detail {
 // Wall time per particle-step of this run (collisions first_of_run + 1 ...
-// of records), or 0 where there is nothing to go on: no collision in this run
-// yet, no time measured, or nothing left of C.
+// of records; collision k moves (k + 1) M spheres), or 0 where there is
+// nothing to go on: no collision in this run yet, or no time measured.
 inline double seconds_per_particle_step(std::span<const CollisionRecord> records, std::size_t first_of_run,
-                                        std::uint32_t M, std::uint32_t C, double wall_of_run) {
+                                        std::uint32_t M, double wall_of_run) {
   const std::size_t done = records.size();
-  if (done <= first_of_run || !(wall_of_run > 0.0) || done + 1 >= C) return 0.0;
+  if (done <= first_of_run || !(wall_of_run > 0.0)) return 0.0;
   double run_work = 0.0;  // particle-steps of this run
   for (std::size_t k = first_of_run; k < done; ++k)
     run_work += static_cast<double>(records[k].steps) * (records[k].index + 1.0) * M;
   return run_work > 0.0 ? wall_of_run / run_work : 0.0;
 }
 
+namespace detail {
 // The time left at this run's pace if each collision still to come
 // (k = done + 1 ... C - 1, collision k moving (k + 1) M spheres) takes the
 // mean of steps_of(record) over the last `window` collisions.
 template <class StepsOf>
 double remaining(std::span<const CollisionRecord> records, std::size_t first_of_run, std::uint32_t M,
                  std::uint32_t C, double wall_of_run, std::size_t window, StepsOf steps_of) {
-  const double pace = seconds_per_particle_step(records, first_of_run, M, C, wall_of_run);
-  if (pace == 0.0 || window == 0) return 0.0;
   const std::size_t done = records.size();
+  if (done + 1 >= C || window == 0) return 0.0;  // nothing left
+  const double pace = seconds_per_particle_step(records, first_of_run, M, wall_of_run);
+  if (pace == 0.0) return 0.0;
   const std::size_t n = std::min(window, done);
   double steps = 0.0;
   for (std::size_t k = done - n; k < done; ++k) steps += steps_of(records[k]);
@@ -82,18 +84,6 @@ inline double remaining_seconds_at_cap(std::span<const CollisionRecord> records,
   return detail::remaining(records, first_of_run, M, C, wall_of_run, window, [max_time](const CollisionRecord& r) {
     return r.dt > 0.0 ? max_time / r.dt : 0.0;
   });
-}
-
-// The wall time of the next collision alone if it ran to the cap: what
-// --stop-before weighs against the time left. Records, first_of_run, M,
-// wall_of_run, max_time and window as above; 0 before this run's first
-// collision (nothing to go on).
-inline double next_collision_seconds_at_cap(std::span<const CollisionRecord> records, std::size_t first_of_run,
-                                            std::uint32_t M, double wall_of_run, double max_time,
-                                            std::size_t window = 20) {
-  // a growth of C = done + 2 projectiles has the next collision left, alone
-  const auto c_next = static_cast<std::uint32_t>(records.size() + 2);
-  return remaining_seconds_at_cap(records, first_of_run, M, c_next, wall_of_run, max_time, window);
 }
 
 // A duration for a person to read: seconds below 2 min, minutes below 2 h,

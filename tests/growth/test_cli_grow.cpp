@@ -374,11 +374,25 @@ TEST(CliGrow, StopAfterKeepsTheCheckpointAndResumesToTheSameFile) {
   expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file("--stop-after");
 }
 
-// --stop-before weighs the next collision at the cap
-// (next_collision_seconds_at_cap, tested in test_progress_estimate.cpp)
+// --stop-before weighs the next collision's steps to the cap at this run's
+// pace (seconds_per_particle_step, tested in test_progress_estimate.cpp)
 // against the time left; with 0 left every collision after a run's first stops it.
 TEST(CliGrow, StopBeforeKeepsTheCheckpointAndResumesToTheSameFile) {
   expect_limit_zero_stops_each_collision_and_resumes_to_the_same_file("--stop-before");
+}
+
+// Sequential sticking has no collisions to weigh: --stop-before stops it once
+// the limit has passed, as --stop-after does.
+TEST(CliGrow, StopBeforeStopsSequentialStickingOnceTheLimitHasPassed) {
+  TempDir dir("cli_stop_before_sticking");
+  const std::string out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 5 --seed 3 --mode sticking --stop-before 0 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("stopped (--stop-before 0 s, "), std::string::npos) << r.out;
+  EXPECT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), 2);
+  r = run_dustagg("grow --N 5 --seed 3 --mode sticking --quiet --stop-before 1e6 --resume --out " + out);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::exists(out));
 }
 
 // A checkpoint is never overwritten by a run that was not asked to continue
@@ -431,20 +445,31 @@ TEST(CliGrow, ResumingAFinishedGrowthDoesNothing) {
 }
 
 // The estimate decides: with a cap of 1 s (collisions at N = 2-4 settle
-// after ~1e-5 s, ~0.1 s of wall time) the next collision at the cap is ~1e8
+// after ~1e-5 s, ~0.1 s of wall time) the next collision at the cap is ~4e10
 // steps, hours, so 1000 s stop the run after its first collision, while at
-// the default 5e-4 s (seconds) the same 1000 s let it finish.
+// the default 5e-4 s (seconds) the same 1000 s let it finish. The steps are
+// those of the collision's own time step, which follows its speed (dt ~ 1 /
+// v for fast impacts): collision 1 here, at 8.9 cm/s, has a time step 17%
+// shorter than collision 2, at 5.1 cm/s, so the recent collisions' time
+// steps would not give it.
 TEST(CliGrow, StopBeforeWeighsTheNextCollisionAtTheCap) {
   TempDir dir("cli_stop_before_cap");
   const std::string out = dir.file("s.txt");
-  CommandResult r =
-      run_dustagg("grow --N 4 --seed 11 --set collision.max_time=1 --stop-before 1000 --out " + out);
+  const std::string args = "grow --N 4 --seed 11 --set collision.max_time=1 --out " + out;
+  CommandResult r = run_dustagg(args + " --stop-before 1000");
   ASSERT_EQ(r.rc, 3) << r.out;
   EXPECT_NE(r.out.find("after 2 of 4 projectiles"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("s at the cap) after"), std::string::npos) << r.out;
+  const std::size_t at = r.out.find("s at the cap (dt = ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const double dt_weighed = std::stod(r.out.substr(at + 19));
   EXPECT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), 2);
-  fs::remove(out + ".partial");
-  fs::remove(out + ".partial.json");
+  ASSERT_EQ(run_dustagg(args + " --resume --quiet").rc, 0);
+  const auto collisions = read_json(out + ".json")["collisions"];
+  const double dt1 = collisions[0]["dt_s"].get<double>(), dt2 = collisions[1]["dt_s"].get<double>();
+  EXPECT_NEAR(dt_weighed / dt2, 1.0, 1e-5) << "weighed with another time step than the collision's own";
+  EXPECT_GT(dt2 / dt1, 1.1) << "the collisions' time steps no longer differ: the test no longer tells them apart";
+  fs::remove(out);
+  fs::remove(out + ".json");
   r = run_dustagg("grow --N 4 --seed 11 --quiet --stop-before 1000 --out " + out);
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_TRUE(fs::exists(out));

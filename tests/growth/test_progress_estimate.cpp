@@ -72,22 +72,20 @@ TEST(ProgressEstimate, AtTheCapEveryCollisionLeftRunsMaxTimeAtTheRecentTimeSteps
   EXPECT_EQ(remaining_seconds_at_cap(r, 0, 1, 10, 0.9, 0.0), 0.0);
 }
 
-TEST(ProgressEstimate, NextCollisionAtTheCapIsTheNextOneAlone) {
-  // the records of the test above: 1e-4 s per particle-step; the next
-  // collision, 4, moves 5 spheres: window 1, 5000 steps: 5000 * 5 * 1e-4 = 2.5 s
-  auto r = records({1000, 1000, 1000});
-  r[0].dt = 4e-6;
-  r[1].dt = 2e-6;
-  r[2].dt = 1e-6;
-  EXPECT_NEAR(next_collision_seconds_at_cap(r, 0, 1, 0.9, 5e-3, 1), 2.5, 1e-12);
-  EXPECT_NEAR(next_collision_seconds_at_cap(r, 0, 1, 0.9, 5e-3), 5e-3 * (1.75e6 / 3) * 5 * 1e-4, 1e-12);
-  // fragments of M = 5: five times the spheres at a pace five times higher
-  EXPECT_NEAR(next_collision_seconds_at_cap(r, 0, 5, 0.9, 5e-3, 1), 2.5, 1e-12);
-  // a run that did collision 3 alone, in 0.4 s (4000 particle-steps): 1e-4 s each as well
-  EXPECT_NEAR(next_collision_seconds_at_cap(r, 2, 1, 0.4, 5e-3, 1), 2.5, 1e-12);
-  // nothing to go on before this run's first collision, or without a cap
-  EXPECT_EQ(next_collision_seconds_at_cap(r, 3, 1, 0.9, 5e-3), 0.0);
-  EXPECT_EQ(next_collision_seconds_at_cap(r, 0, 1, 0.9, 0.0), 0.0);
+// --stop-before weighs a collision's own steps to the cap at this pace.
+TEST(ProgressEstimate, PaceIsThisRunsWallTimePerParticleStep) {
+  // collisions 1-3, 1000 steps each, moving 2, 3, 4 spheres: 9000
+  // particle-steps in 0.9 s
+  const auto r = records({1000, 1000, 1000});
+  EXPECT_NEAR(seconds_per_particle_step(r, 0, 1, 0.9), 1e-4, 1e-16);
+  // fragments of M = 5: five times the spheres, a fifth of the time each
+  EXPECT_NEAR(seconds_per_particle_step(r, 0, 5, 0.9), 2e-5, 1e-16);
+  // a run that did collision 3 alone (4000 particle-steps) in 0.4 s
+  EXPECT_NEAR(seconds_per_particle_step(r, 2, 1, 0.4), 1e-4, 1e-16);
+  // nothing to go on before this run's first collision, or without time
+  EXPECT_EQ(seconds_per_particle_step(r, 3, 1, 0.9), 0.0);
+  EXPECT_EQ(seconds_per_particle_step(r, 0, 1, 0.0), 0.0);
+  EXPECT_EQ(seconds_per_particle_step(records({0}), 0, 1, 1.0), 0.0);
 }
 
 TEST(ProgressEstimate, DurationsReadInTheUnitThatSuitsThem) {
