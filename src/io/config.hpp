@@ -39,7 +39,6 @@ class Config {
   // The full resolved configuration: everything asked for, with the value
   // used (given or default), as a TOML table. Written into metadata.
   const toml::table& resolved() const { return resolved_; }
-  const std::string& source() const { return source_; }
   // Every key asked for so far, given or not (the keys a reader knows).
   const std::set<std::string, std::less<>>& asked() const { return asked_; }
 
