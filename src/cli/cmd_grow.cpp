@@ -20,6 +20,7 @@ struct GrowArgs {
   std::string n, m, c, t, seed, mode, library, out, extend;
   bool resume = false, quiet = false;
   std::optional<double> stop_after, stop_before;
+  double progress_every = 60.0;
 };
 
 void run(const GrowArgs& a) {
@@ -44,6 +45,7 @@ void run(const GrowArgs& a) {
   GrowthRunOptions opt;
   opt.label = "[grow seed " + std::to_string(g.plan.seed) + "]";
   opt.quiet = a.quiet;
+  opt.progress_every = a.progress_every;
   opt.resume = a.resume;
   opt.extend = a.extend;
   opt.stop_after = GrowthRunOptions::TimeLimit::from_now(a.stop_after);
@@ -77,6 +79,7 @@ void add_grow_command(CLI::App& app) {
                   "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
                   "only growth.N, growth.C and output.path may differ from its configuration");
   add_stop_options(sub, a->stop_after, a->stop_before);
+  add_progress_option(sub, a->progress_every);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

@@ -30,6 +30,7 @@ struct LibraryArgs {
   std::string seed, t;
   bool quiet = false;
   std::optional<double> stop_after, stop_before;
+  double progress_every = 60.0;
 };
 
 // Everything the growth of one library aggregate into `output`
@@ -105,6 +106,7 @@ void run(const LibraryArgs& a) {
     GrowthRunOptions opt;
     opt.label = "[library " + std::to_string(k + 1) + "/" + std::to_string(a.count) + "]";
     opt.quiet = a.quiet;
+    opt.progress_every = a.progress_every;
     opt.resume = true;  // an aggregate that an interrupted run left partway goes on from its checkpoint
     opt.stop_after = stop_after;
     opt.stop_before = stop_before;
@@ -150,6 +152,7 @@ void add_library_command(CLI::App& app) {
                   "grow aggregate K alone (1..count; its own seed, so the library is the same), e.g. one per "
                   "task of an array job into the same DIR");
   add_stop_options(sub, a->stop_after, a->stop_before);
+  add_progress_option(sub, a->progress_every);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });
 }

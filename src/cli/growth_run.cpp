@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/version.hpp"
+#include "growth/collision_progress.hpp"
 #include "growth/progress_estimate.hpp"
 #include "io/aggregate_file.hpp"
 #include "io/growth_records.hpp"
@@ -263,7 +264,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   // checkpoint holds; the collision after it is weighed at its first check,
   // where its own time step, and so its steps to the cap, are known
   double pace = 0.0;  // wall time per particle-step of this run's collisions (0: none yet)
-  std::uint32_t checkpointed = 0;
+  std::uint32_t checkpointed = resume ? resume->projectiles_used : 0;
   bool weighed = false;  // the collision in progress was weighed already
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
@@ -317,22 +318,31 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     passed("--stop-after", opt.stop_after);
     passed("--stop-before", opt.stop_before);
   };
-  if (opt.stop_before)
+  const auto weigh = [&](const CollisionCheck& c) {
+    // the first check of the first attempt; a run's first collision has no pace and always runs
+    if (weighed || c.attempt != 0) return;
+    weighed = true;
+    if (pace == 0.0) return;
+    const double used = std::chrono::duration<double>(clock::now() - opt.stop_before->since).count();
+    const double next = static_cast<double>(c.max_steps - std::min(c.steps, c.max_steps)) *
+                        static_cast<double>(c.spheres->size()) * pace;
+    if (used + next > opt.stop_before->seconds) {
+      char msg[200];
+      std::snprintf(msg, sizeof msg,
+                    "--stop-before %g s: %.1f s used, the next collision %.1f s at the cap (dt = %.6g s)",
+                    opt.stop_before->seconds, used, next, c.dt);
+      stop(msg, checkpointed);  // the collision in progress is dropped: the checkpoint is before it
+    }
+  };
+  const bool show_progress = !opt.quiet && opt.progress_every > 0.0 && plan.mode != GrowthMode::sticking;
+  CollisionProgressLine progress(opt.label, opt.progress_every, plan.C - 1);
+  if (opt.stop_before || show_progress)
     cb.on_progress = [&](const CollisionCheck& c) {
-      // the first check of the first attempt; a run's first collision has no pace and always runs
-      if (weighed || c.attempt != 0) return;
-      weighed = true;
-      if (pace == 0.0) return;
-      const double used = std::chrono::duration<double>(clock::now() - opt.stop_before->since).count();
-      const double next = static_cast<double>(c.max_steps - std::min(c.steps, c.max_steps)) *
-                          static_cast<double>(c.spheres->size()) * pace;
-      if (used + next > opt.stop_before->seconds) {
-        char msg[200];
-        std::snprintf(msg, sizeof msg,
-                      "--stop-before %g s: %.1f s used, the next collision %.1f s at the cap (dt = %.6g s)",
-                      opt.stop_before->seconds, used, next, c.dt);
-        stop(msg, checkpointed);  // the collision in progress is dropped: the checkpoint is before it
-      }
+      if (opt.stop_before) weigh(c);
+      if (!show_progress) return;
+      // the collision in progress is the one after the checkpoint's stage
+      if (auto line = progress.at(c, checkpointed, std::chrono::duration<double>(clock::now() - t0).count()))
+        std::fprintf(stderr, "%s\n", line->c_str());
     };
   res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();

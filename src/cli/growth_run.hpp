@@ -20,6 +20,9 @@ namespace dustagg::cli {
 struct GrowthRunOptions {
   std::string label;                     // prefix of progress lines
   bool quiet = false;
+  // Seconds of wall time between the progress lines inside a collision
+  // (growth/collision_progress.hpp); 0: none.
+  double progress_every = 60.0;
   bool resume = false;
   // A grown aggregate (or a checkpoint) of this growth to a smaller N, to
   // continue from: its configuration must be this one apart from growth.N,

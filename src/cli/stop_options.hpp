@@ -4,6 +4,8 @@
 // ends past SECONDS of the command's wall time; --stop-before SECONDS stops
 // before a collision that, run to the cap, would end past SECONDS. Either way
 // the checkpoint is kept (growth_run.hpp, GrowthStopped; exit status 3).
+// Beside them --progress-every SECONDS, how often a long collision says how
+// far it is (growth/collision_progress.hpp).
 #include <cstdlib>
 #include <optional>
 #include <string>
@@ -36,6 +38,15 @@ inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::o
                   "time: a batch job's limit less a margin (the first collision of a run always runs)")
       ->type_name("SECONDS")
       ->check(detail::seconds_validator());
+}
+
+inline void add_progress_option(CLI::App* sub, double& every) {
+  sub->add_option("--progress-every", every,
+                  "a progress line every SECONDS of wall time inside a long collision (simulated time against the "
+                  "cap, steps, contacts, internal energy, wall time to the cap); 0: none")
+      ->type_name("SECONDS")
+      ->check(detail::seconds_validator())
+      ->capture_default_str();
 }
 
 }  // namespace dustagg::cli

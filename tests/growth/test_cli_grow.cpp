@@ -122,6 +122,41 @@ TEST(CliGrow, ProgressLinesEndInTheTimeLeftAndWithTheSettleCriterionAtTheCap) {
   }
 }
 
+// --progress-every: lines from inside each collision (their text is tested in
+// test_collision_progress.cpp), the simulated time rising within a
+// collision; showing them leaves the grown aggregate as it is, and 0 or
+// --quiet shows none.
+TEST(CliGrow, ProgressInsideACollisionLeavesTheGrowthAsItIs) {
+  TempDir dir("cli_progress_every");
+  const auto inside = [](const std::string& out) {
+    std::vector<std::pair<std::string, double>> lines;  // (collision k/C-1, t)
+    std::istringstream in(out);
+    for (std::string line; std::getline(in, line);) {
+      const auto at = line.find(" in progress: t=");
+      if (line.rfind("[grow seed 4] ", 0) != 0 || at == std::string::npos) continue;
+      lines.emplace_back(line.substr(14, at - 14), std::stod(line.substr(at + 16)));
+    }
+    return lines;
+  };
+  CommandResult r = run_dustagg("grow --N 4 --seed 4 --progress-every 0.01 --out " + dir.file("a.txt"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const auto lines = inside(r.out);
+  ASSERT_GE(lines.size(), 2u) << r.out;
+  EXPECT_EQ(lines.front().first, "1/3") << r.out;
+  for (std::size_t k = 1; k < lines.size(); ++k)
+    if (lines[k].first == lines[k - 1].first) {
+      EXPECT_GT(lines[k].second, lines[k - 1].second) << r.out;
+    }
+  r = run_dustagg("grow --N 4 --seed 4 --progress-every 0 --out " + dir.file("b.txt"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(inside(r.out).empty()) << r.out;
+  r = run_dustagg("grow --N 4 --seed 4 --progress-every 0.01 --quiet --out " + dir.file("c.txt"));
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  EXPECT_EQ(read_bytes(dir.file("a.txt")), read_bytes(dir.file("b.txt")));
+  EXPECT_EQ(read_bytes(dir.file("a.txt")), read_bytes(dir.file("c.txt")));
+}
+
 // Derivation: the output text has 17 significant digits, which round-trips
 // every double, so reading it back gives the state bit for bit; the sidecar
 // must hold C - 1 collision records equal to the in-process ones, the
