@@ -309,7 +309,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     // collision can fit (sequential sticking has no collisions to weigh)
     const auto passed = [&](const char* option, const std::optional<GrowthRunOptions::TimeLimit>& limit) {
       if (!limit) return;
-      const double used = std::chrono::duration<double>(clock::now() - limit->since).count();
+      const double used = limit->used();
       if (used < limit->seconds) return;
       char msg[160];
       std::snprintf(msg, sizeof msg, "%s %g s, %.1f s used", option, limit->seconds, used);
@@ -323,7 +323,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     if (weighed || c.attempt != 0) return;
     weighed = true;
     if (pace == 0.0) return;
-    const double used = std::chrono::duration<double>(clock::now() - opt.stop_before->since).count();
+    const double used = opt.stop_before->used();
     const double next = static_cast<double>(c.max_steps - std::min(c.steps, c.max_steps)) *
                         static_cast<double>(c.spheres->size()) * pace;
     if (used + next > opt.stop_before->seconds) {

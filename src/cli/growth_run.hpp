@@ -39,6 +39,8 @@ struct GrowthRunOptions {
       if (!seconds) return std::nullopt;
       return TimeLimit{*seconds, std::chrono::steady_clock::now()};
     }
+    // Seconds of wall time used since `since`.
+    double used() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count(); }
   };
   // --stop-after: stop, checkpoint kept, after the first collision that ends
   // with at least the limit's seconds used.
