@@ -20,7 +20,7 @@ struct GrowArgs {
   std::string n, m, c, t, seed, mode, library, out, extend;
   bool resume = false, quiet = false;
   std::optional<double> stop_after, stop_before;
-  double progress_every = 60.0;
+  double progress_every = GrowthRunOptions{}.progress_every;  // its default
 };
 
 void run(const GrowArgs& a) {

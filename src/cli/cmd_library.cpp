@@ -30,7 +30,7 @@ struct LibraryArgs {
   std::string seed, t;
   bool quiet = false;
   std::optional<double> stop_after, stop_before;
-  double progress_every = 60.0;
+  double progress_every = GrowthRunOptions{}.progress_every;  // its default
 };
 
 // Everything the growth of one library aggregate into `output`
