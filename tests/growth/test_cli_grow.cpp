@@ -129,12 +129,13 @@ TEST(CliGrow, ProgressLinesEndInTheTimeLeftAndWithTheSettleCriterionAtTheCap) {
 TEST(CliGrow, ProgressInsideACollisionLeavesTheGrowthAsItIs) {
   TempDir dir("cli_progress_every");
   const auto inside = [](const std::string& out) {
+    const std::string label = "[grow seed 4] ", marker = " in progress: t=";
     std::vector<std::pair<std::string, double>> lines;  // (collision k/C-1, t)
     std::istringstream in(out);
     for (std::string line; std::getline(in, line);) {
-      const auto at = line.find(" in progress: t=");
-      if (line.rfind("[grow seed 4] ", 0) != 0 || at == std::string::npos) continue;
-      lines.emplace_back(line.substr(14, at - 14), std::stod(line.substr(at + 16)));
+      const auto at = line.find(marker);
+      if (line.rfind(label, 0) != 0 || at == std::string::npos) continue;
+      lines.emplace_back(line.substr(label.size(), at - label.size()), std::stod(line.substr(at + marker.size())));
     }
     return lines;
   };
