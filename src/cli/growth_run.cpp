@@ -20,15 +20,6 @@
 namespace dustagg::cli {
 namespace {
 
-Projectile stage_of(const SphereStore& s) {
-  Projectile p;
-  p.pos = s.pos;
-  p.vel = s.vel;
-  p.omega = s.omega;
-  p.radius = s.radius;
-  return p;
-}
-
 // CPU time of this process since c0 [s] (growth is single-threaded: one core's time).
 double cpu_seconds(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
 
@@ -272,7 +263,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     pace = seconds_per_particle_step(st.records, first_record, plan.M, wall);
     checkpointed = st.projectiles_used;
     weighed = false;
-    if (keep_stages) res.stages.stages.push_back(stage_of(st.aggregate));
+    if (keep_stages) res.stages.stages.push_back(stage_projectile(st.aggregate));
     if (st.projectiles_used < plan.C) {
       // the stages go first, so that they are never behind the state
       if (keep_stages) io::write_library_stages(stages_partial, res.stages, g.engine.density);

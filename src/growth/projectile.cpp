@@ -32,6 +32,15 @@ Projectile monomer_projectile(const MonomerRadii& radii, Rng& rng) {
   return p;
 }
 
+Projectile stage_projectile(const SphereStore& s) {
+  Projectile p;
+  p.pos = s.pos;
+  p.vel = s.vel;
+  p.omega = s.omega;
+  p.radius = s.radius;
+  return p;
+}
+
 Projectile rotated(const Projectile& p, const Quat& q) {
   Projectile r = p;
   for (std::size_t i = 0; i < p.size(); ++i) {

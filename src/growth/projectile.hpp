@@ -24,7 +24,12 @@ struct Projectile {
   Vec3 recentre();
 };
 
+struct SphereStore;
+
 Projectile monomer_projectile(const MonomerRadii& radii, Rng& rng);
+// A growth stage as a library fragment: the spheres' positions (as they are,
+// not re-centred), velocities, spins and radii.
+Projectile stage_projectile(const SphereStore& s);
 // Rotates positions, velocities and spins by q about the centre of mass.
 Projectile rotated(const Projectile& p, const Quat& q);
 

@@ -96,15 +96,6 @@ inline double min_distance_ratio(const SphereStore& s) {
   return best;
 }
 
-inline Projectile projectile_of(const SphereStore& s) {
-  Projectile p;
-  p.pos = s.pos;
-  p.vel = s.vel;
-  p.omega = s.omega;
-  p.radius = s.radius;
-  return p;
-}
-
 // Grows `count` aggregates of `size` monomers (seeds seed, seed + 1, ...) and
 // keeps every stage, exactly as `dustagg library` does.
 inline FragmentLibrary make_library(std::size_t count, std::uint32_t size, std::uint64_t seed, GrowthMode mode,
@@ -117,7 +108,7 @@ inline FragmentLibrary make_library(std::size_t count, std::uint32_t size, std::
     plan.mode = mode;
     LibraryAggregate agg;
     GrowthCallbacks cb;
-    cb.on_stage = [&](const GrowthState& st) { agg.stages.push_back(projectile_of(st.aggregate)); };
+    cb.on_stage = [&](const GrowthState& st) { agg.stages.push_back(stage_projectile(st.aggregate)); };
     grow(plan, engine, coll, cb);
     lib.aggregates.push_back(std::move(agg));
   }

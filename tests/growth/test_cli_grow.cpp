@@ -763,7 +763,7 @@ TEST(CliGrow, BadConfigurationIsAClearError) {
   plan.mode = GrowthMode::sticking;
   LibraryAggregate agg;
   GrowthCallbacks cb;
-  cb.on_stage = [&](const GrowthState& st) { agg.stages.push_back(growth_test::projectile_of(st.aggregate)); };
+  cb.on_stage = [&](const GrowthState& st) { agg.stages.push_back(stage_projectile(st.aggregate)); };
   grow(plan, EngineConfig{}, CollisionSettings{}, cb);
   io::write_library_stages(io::library_aggregate_path(lib, 0), agg, 2.25);
   r = run_dustagg("grow --quiet --N 8 --M 4 --out " + out + " --library " + lib);
