@@ -12,10 +12,10 @@ left it; a pattern that no longer matches stops it (assert) before
 anything is written. Run from the repository root, after the growths
 stopped, their pieces lines were written and the cost model was rerun:
 
-    results/growth_benchmark_runs/update_n300_numbers.py '2026-12-21 18:15' '2026-12-21'
+    results/growth_benchmark_runs/update_n300_numbers.py '2026-12-22 02:35' '2026-12-22'
 
 (the label of the cost model's history row, and the dates of the sessions
-on the latest host, the 2.6 GHz Zen 4, for the Summary; a new host needs
+on the latest host, the Zen 5, for the Summary; a new host needs
 its own words there, by hand); then check `git diff` and the ETA backtest
 table (scripts/eta_backtest.py, its command in growth_benchmark.md).
 """
@@ -83,8 +83,8 @@ def sub(pattern, repl, count=1):
     s = s2
 
 
-sub(r'\(2026-12-21[^,]*, seed 1 from 218 to \d+,\nseed 2 from 174 to \d+\)',
-    f'({sessions}, seed 1 from 218 to {n1},\nseed 2 from 174 to {n2})')
+sub(r'\(2026-12-22[^,]*, seed 1 from 229 to \d+,\nseed 2 from 182 to \d+\)',
+    f'({sessions}, seed 1 from 229 to {n1},\nseed 2 from 182 to {n2})')
 sub(r'\| 300 \| 2, in progress \| seed 1: .*?\|.*?\|.*?\|',
     f"| 300 | 2, in progress | seed 1: {V['cpu1']} s to N = {n1}, ~{V['tot1']} days extrapolated; seed 2: "
     f"{V['cpu2']} s to N = {n2}, {V['tot2']} days extrapolated (model: {V['model1']} and {V['model2']} days) | "
