@@ -15,9 +15,11 @@ stopped, their pieces lines were written and the cost model was rerun:
     results/growth_benchmark_runs/update_n300_numbers.py '2026-12-22 02:35' '2026-12-22'
 
 (the label of the cost model's history row, and the dates of the sessions
-on the latest host, the Zen 5, for the Summary; a new host needs
-its own words there, by hand); then check `git diff` and the ETA backtest
-table (scripts/eta_backtest.py, its command in growth_benchmark.md).
+on the latest host for the Summary, whose last "(DATES, seed 1 from A to B,
+seed 2 from C to D)" clause gets these dates and the new ends; a new host
+needs a clause of its own there first, by hand, with its start Ns as both
+ends); then check `git diff` and the ETA backtest table
+(scripts/eta_backtest.py, its command in growth_benchmark.md).
 """
 import json
 import re
@@ -83,8 +85,15 @@ def sub(pattern, repl, count=1):
     s = s2
 
 
-sub(r'\(2026-12-22[^,]*, seed 1 from 229 to \d+,\nseed 2 from 182 to \d+\)',
-    f'({sessions}, seed 1 from 229 to {n1},\nseed 2 from 182 to {n2})')
+# the Summary's clause of the latest host: the last "(DATES, seed 1 from A to
+# B, seed 2 from C to D)" before the table; its dates and ends are rewritten,
+# its start Ns kept
+summary_end = s.index('\n| N | seeds |')
+last = list(re.finditer(r'\(([^()]*?), seed 1 from (\d+) to \d+,(\s+)seed 2 from (\d+) to \d+\)', s[:summary_end]))
+assert last, 'no host clause in the Summary'
+c = last[-1]
+s = (s[:c.start()] + f'({sessions}, seed 1 from {c.group(2)} to {n1},{c.group(3)}seed 2 from {c.group(4)} to {n2})'
+     + s[c.end():])
 sub(r'\| 300 \| 2, in progress \| seed 1: .*?\|.*?\|.*?\|',
     f"| 300 | 2, in progress | seed 1: {V['cpu1']} s to N = {n1}, ~{V['tot1']} days extrapolated; seed 2: "
     f"{V['cpu2']} s to N = {n2}, {V['tot2']} days extrapolated (model: {V['model1']} and {V['model2']} days) | "
