@@ -1,25 +1,33 @@
 #!/usr/bin/python3
 """Carry the N = 300 benchmark growths' numbers into the docs after a session.
 
-Regenerates, in results/growth_benchmark.md, the pieces tables
-(scripts/growth_pieces.py), and rewrites the numbers of the Summary, the
-N = 300 section, the cost-model section (adds a row to its history table)
-and "Collisions that run to the full 5e-4 s" from them and from
-results/growth_benchmark_runs/cost_model/N300.txt; in README.md the
-"extrapolated from growths to N = .." line and the cluster budget. The old
-numbers are found by pattern, so it runs on the text as the last session
-left it; a pattern that no longer matches stops it (assert) before
-anything is written. Run from the repository root, after the growths
-stopped, their pieces lines were written and the cost model was rerun:
+Run from the repository root once the growths have stopped and their pieces
+lines are written:
 
     results/growth_benchmark_runs/update_n300_numbers.py '2026-12-22 02:35' '2026-12-22'
 
-(the label of the cost model's history row, and the dates of the sessions
-on the latest host for the Summary, whose last "(DATES, seed 1 from A to B,
-seed 2 from C to D)" clause gets these dates and the new ends; a new host
-needs a clause of its own there first, by hand, with its start Ns as both
-ends); then check `git diff` and the ETA backtest table
-(scripts/eta_backtest.py, its command in growth_benchmark.md).
+The arguments are the label of the cost model's history row and the dates
+of the sessions on the latest host. The script
+- reruns the cost model into results/growth_benchmark_runs/cost_model/N300.txt,
+  with the command as its first line;
+- regenerates, in results/growth_benchmark.md, the pieces tables
+  (scripts/growth_pieces.py) and the ETA backtest table
+  (scripts/eta_backtest.py), and rewrites the numbers taken from them and
+  from the cost model: the Summary, the N = 300 section, the cost-model
+  section (it adds a row to the history table), the ranges of the backtest,
+  "Collisions that run to the full 5e-4 s", the speed-up over the reference
+  code, and the latest host's row of "Hosts" (its collisions and pace);
+- rewrites the same numbers in README.md: "extrapolated from growths to
+  N = ..", the cluster budget, and the ETA ranges.
+It finds the old numbers by pattern, so it runs on the text as the last
+session left it. A pattern that no longer matches stops it (assert) before
+any doc is written.
+
+The Summary's last "(DATES, seed 1 from A to B, seed 2 from C to D)" clause
+gets the new dates and ends. A new host needs, written once by hand, its
+clause there (with its start Ns as both ends) and its row in "Hosts" (the
+row's name up to " (" must occur in the pieces' notes). After the run,
+check `git diff`, and check the prose that the script prints as "by hand".
 """
 import json
 import re
@@ -36,6 +44,9 @@ def pieces(k):
                           capture_output=True, text=True, check=True).stdout.strip()
 
 
+F = [f'{K}/N300_seed1.txt.partial', f'{K}/N300_seed2.txt.partial', f'{R}/kinetic_N100/N100_seed3.txt']
+eta = subprocess.run(['/usr/bin/python3', 'scripts/eta_backtest.py', *F, '--at', '10', '20', '30', '50', '80', '100'],
+                     capture_output=True, text=True, check=True).stdout
 P = {k: pieces(k) for k in (1, 2)}
 V = {}
 for k in (1, 2):
@@ -50,6 +61,9 @@ for k in (1, 2):
     tsims = [float(l.split('|')[8]) for l in t.splitlines() if l.startswith('| 20')]
     V.setdefault('tsims', []).extend(tsims)
 n1, n2 = int(V['n1']), int(V['n2'])
+cm = subprocess.run(['/usr/bin/python3', 'scripts/growth_cost_model.py', '--N', '300', *F],
+                    capture_output=True, text=True, check=True).stdout
+cm = f"# scripts/growth_cost_model.py --N 300 {' '.join(F)} ({label} UTC: seed 1 at N = {n1}, seed 2 at N = {n2})\n" + cm
 # seed 2 with collision 137 (1722 s on the AVX2 host at 2.27e6/s) at 1.0e7/s
 d2 = json.load(open(f'{K}/N300_seed2.txt.partial.json'))
 spheres = sum(c['index'] + 1 for c in d2['collisions'] if c['index'] >= 100)
@@ -58,7 +72,6 @@ V['rate2b'] = f"{(cpu_over - 1722 * (1 - 0.227)) / spheres:.2f}"
 left2 = sum(k + 1 for k in range(n2, 300))
 V['tot2lo'] = f"{(int(V['cpu2']) - 1722 * (1 - 0.227) + float(V['rate2b']) * left2) / 86400:.2f}"
 V['tot2'] = f"~{V['tot2lo']}-{V['tot2']}"
-cm = open(f'{R}/cost_model/N300.txt').read()
 qv = float(re.search(r'past that ([\d.e+-]+) s', cm).group(1))
 V['q'] = f"{qv:.2e}".replace('e-04', 'e-4')
 rows = {}
@@ -71,6 +84,7 @@ V['ratio2'], V['pct2'], V['model2'] = rows[2]
 m = re.search(r'mean (\d+) s \(([\d.]+) days\), 10/50/90%: (\d+) / \d+ / (\d+) s', cm)
 V['rnd_s'], V['rnd_d'] = m.group(1), m.group(2)
 V['p10'], V['p90'] = f"{int(m.group(3)) / 86400:.2f}", f"{int(m.group(4)) / 86400:.2f}"
+V['cv'] = f"{float(re.search(r'std/mean ([0-9.]+)', cm).group(1)):.2f}"
 V['p10r'], V['p90r'] = f"{int(m.group(3)) / 86400:.1f}", f"{int(m.group(4)) / 86400:.1f}"
 print(V)
 
@@ -123,7 +137,7 @@ sub(r'its cost per sphere in motion over 100-\d+ is\n  [\d.]+ s with collision 1
 sub(r'The cost model expects [\d.]+ days\n  for this growth\.', f"The cost model expects {V['model2']} days\n  for this growth.")
 sub(r'\| 300 \| in progress \(2 seeds; extrapolated per sphere: .*?\n',
     f"| 300 | in progress (2 seeds; extrapolated per sphere: ~{V['tot1']} and {V['tot2']} days) | {V['rnd_s']} s = "
-    f"{V['rnd_d']} days ({V['p10']}-{V['p90']} days) | 0.12 | seed 1: {V['pct1']}% (to N = {n1}), seed 2: {V['pct2']}% "
+    f"{V['rnd_d']} days ({V['p10']}-{V['p90']} days) | {V['cv']} | seed 1: {V['pct1']}% (to N = {n1}), seed 2: {V['pct2']}% "
     f"(to N = {n2}) | {float(V['ratio1']):.2f}, {float(V['ratio2']):.2f} (so far) |\n")
 sub(r'\*\*[\d.]+ days\*\* \(seed 1\)\n  and \*\*[\d.]+ days\*\* \(seed 2\) in all, more than the extrapolations per\n'
     r'  sphere in motion \(~[\d.]+ and ~[\d.-]+ days\)',
@@ -139,6 +153,69 @@ sub(r'\(seed 1: 8 of collisions 89-99, \d+ of 100-\d+; seed 2: \d+ of 100-\d+;',
     f"(seed 1: 8 of collisions 89-99, {V['cap1']} of 100-{n1-1}; seed 2: {V['cap2']} of 100-{n2-1};")
 sub(r'whose pieces average [\d.]+-[\d.]+e-4 s of simulated time',
     f"whose pieces average {min(V['tsims']) * 1e4:.1f}-{max(V['tsims']) * 1e4:.1f}e-4 s of simulated time")
+
+# numbers derived from the cost model: its pace, the random seed at two
+# hosts' paces, the speed-up over the reference code (1.06e7 s for N = 300,
+# the issue's figure; the range is widened to multiples of 5 so that it
+# holds the exact one), and the seeds' radii percentiles
+pace = float(re.search(r'at P = ([\d.e+]+)', cm).group(1))
+rnd = float(V['rnd_d'])
+sub(r'the model takes [\d.]+e6\n  particle-steps/s', f"the model takes {pace / 1e6:.1f}e6\n  particle-steps/s")
+sub(r"at the Xeon's ~7\.9e6 a random seed takes ~[\d.]+(\s+)days",
+    f"at the Xeon's ~7.9e6 a random seed takes ~{rnd * pace / 7.9e6:.1f}\\g<1>days")
+totals = [float(V['tot1']), float(V['tot2lo']), float(V['tot2'].split('-')[1]), float(V['model1']), float(V['model2'])]
+lo, hi = min(totals), max(totals)
+ref = 1.06e7 / 86400
+fast_lo, fast_hi = int(ref / hi // 5 * 5), int(-(-ref / lo // 5) * 5)
+sub(r"~\d+-\d+x faster per growth \(1\.06e7 s\n  against [\d.]+-[\d.]+ days; \d+x at the random seed's [\d.]+\)",
+    f"~{fast_lo}-{fast_hi}x faster per growth (1.06e7 s\n  against {lo:.1f}-{hi:.1f} days; {ref / rnd:.0f}x at the random "
+    f"seed's {V['rnd_d']})")
+m = re.search(r'\(seeds 1-9, each at its largest N: \d+, \d+, ((?:\d+,\s+)*\d+)%, mean \d+%, [\d.]+ standard errors? '
+              r'(?:below|above) 50%', s)
+assert m, 'radii percentiles'
+pct = [int(V['pct1']), int(V['pct2'])] + [int(x) for x in re.findall(r'\d+', m.group(1))]
+mean = sum(pct) / len(pct)
+z = (mean - 50) / (100 / 12 ** 0.5 / len(pct) ** 0.5)  # a uniform percentile's standard error of the mean
+assert abs(z) < 2, f'the radii percentiles lie {z:.1f} standard errors from 50%: the text says "chance"; reread it'
+s = (s[:m.start()] + f"(seeds 1-9, each at its largest N: {V['pct1']}, {V['pct2']}, {m.group(1)}%, mean {mean:.0f}%, "
+     f"{abs(z):.1f} standard error{'' if f'{abs(z):.1f}' == '1.0' else 's'} {'below' if z < 0 else 'above'} 50%"
+     + s[m.end():])
+
+# the ETA backtest table and the ranges the text gives from it
+i = s.index('| file | collisions known |')
+j = s.index('\n\n', i) + 1
+s = s[:i] + eta + s[j:]
+E = [l.split('|')[1:6] for l in eta.splitlines()[2:]]
+E = [(f.strip(), int(n), float(e), float(c)) for f, _, n, e, c in E]
+
+
+def rng(xs):
+    f = [f"{x:.2f}" if x < 0.2 else f"{x:.1f}" for x in (min(xs), max(xs))]
+    return f"{f[0]}-{f[1]}"
+
+
+seed1_cap = rng([c for f, n, e, c in E if f == 'N300_seed1.txt.partial'])
+seed2_cap = rng([c for f, n, e, c in E if f == 'N300_seed2.txt.partial' and n < 98])
+sub(r'is within [\d.]+-[\d.]+ of the time taken for seed 1 from N = 10 on, and for\nseed 2 at [\d.]+-[\d.]+ until its collision 98',
+    f"is within {seed1_cap} of the time taken for seed 1 from N = 10 on, and for\nseed 2 at {seed2_cap} until its collision 98")
+
+# the latest host's row of "Hosts": its collisions and pace, from the pieces
+# whose note names it
+i = s.index('| host, as `/proc/cpuinfo` names it |')
+j = s.index('\n\n', i)
+rows_h = s[i:j].split('\n')
+cells = rows_h[-1].split('|')
+host = cells[1].strip().split(' (')[0]
+spans, paces = [], []
+for k in (1, 2):
+    mine = [l.split('|') for l in P[k].splitlines() if l.startswith('| 20') and host in l.split('|')[1]]
+    assert mine, f'no piece of seed {k} names the latest host "{host}"'
+    first, last = mine[0][2].split()[0].split('-')[0], mine[-1][2].split()[0].split('-')[-1]
+    spans.append(f'{first}-{last}')
+    paces += [float(c[10]) / 1e6 for c in mine]
+cells[3], cells[4] = f" {'; '.join(spans)} ", f" {min(paces):.1f}-{max(paces):.1f} "
+rows_h[-1] = '|'.join(cells)
+s = s[:i] + '\n'.join(rows_h) + s[j:]
 md_path, md = p, s
 p = 'README.md'
 r = open(p).read()
@@ -148,5 +225,25 @@ assert n == 1
 r, n = re.subn(r'\([\d.]+ days on average for a random seed, 10-90% [\d.]+-[\d.]+ days;',
                f"({float(V['rnd_d']):.1f} days on average for a random seed, 10-90% {V['p10r']}-{V['p90r']} days;", r)
 assert n == 1
+r, n = re.subn(r'[\d.]+e6 particle-steps/s over the', f"{pace / 1e6:.1f}e6 particle-steps/s over the", r)
+assert n == 1
+r, n = re.subn(r'\(~[\d.]+ days for a(\s+)random seed at its pace\)', f"(~{rnd * pace / 7.9e6:.1f} days for a\\g<1>random seed at its pace)", r)
+assert n == 1
+# the 2.6 GHz Zen 4's paces, 7.8e6 and 5.1e6 ("Hosts")
+r, n = re.subn(r"of the Xeon's pace(\s+)\(~[\d.]+-[\d.]+ days\)",
+               f"of the Xeon's pace\\g<1>(~{rnd * pace / 7.8e6:.1f}-{rnd * pace / 5.1e6:.1f} days)", r)
+assert n == 1
+n300_eta = rng([e for f, n, e, c in E if f.startswith('N300')])
+n300_cap = rng([c for f, n, e, c in E if f.startswith('N300')])
+n100_eta, n100_cap = rng([e for f, n, e, c in E if f.startswith('N100')]), rng([c for f, n, e, c in E if f.startswith('N100')])
+r, n = re.subn(r'`eta` gave [\d.]+-[\d.]+\nof the time taken and `at the cap` [\d.]+-[\d.]+; for a growth to N = 100,\n[\d.]+-[\d.]+ and [\d.]+-[\d.]+ ',
+               f"`eta` gave {n300_eta}\nof the time taken and `at the cap` {n300_cap}; for a growth to N = 100,\n{n100_eta} and {n100_cap} ", r)
+assert n == 1
+open(f'{R}/cost_model/N300.txt', 'w').write(cm)
 open(md_path, 'w').write(md)
 open(p, 'w').write(r)
+
+per_sphere = [float(l.split('|')[11]) for k in (1, 2) for l in P[k].splitlines() if l.startswith('| 20')]
+print(f"by hand: the latest host's pace is {min(paces):.1f}-{max(paces):.1f}e6 particle-steps/s (check the pace "
+      f"paragraph and results/engine_benchmark.md); the pieces cost {min(per_sphere):.2f}-{max(per_sphere):.2f} s per "
+      f"sphere in motion (check the Summary's range, which leaves out the slow hosts)")
