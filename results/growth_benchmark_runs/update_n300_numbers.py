@@ -48,6 +48,9 @@ F = [f'{K}/N300_seed1.txt.partial', f'{K}/N300_seed2.txt.partial', f'{R}/kinetic
 eta = subprocess.run(['/usr/bin/python3', 'scripts/eta_backtest.py', *F, '--at', '10', '20', '30', '50', '80', '100'],
                      capture_output=True, text=True, check=True).stdout
 P = {k: pieces(k) for k in (1, 2)}
+# the rows of each pieces table, one per piece, split into cells
+ROWS = {k: [l.split('|') for l in P[k].splitlines() if l.startswith('| 20')] for k in (1, 2)}
+XEON = 7.9e6  # the Xeon's growth pace ("Hosts")
 V = {}
 for k in (1, 2):
     t = P[k]
@@ -58,8 +61,7 @@ for k in (1, 2):
     V[f'rate{k}'] = row[11].strip()
     m = re.search(r'At N = (\d+): (\d+) s of CPU.*?the (\d+) collisions to N = 300 need \d+ s \(([\d.]+) days\): ([\d.]+) days', t)
     V[f'n{k}'], V[f'cpu{k}'], V[f'left{k}_n'], V[f'left{k}_d'], V[f'tot{k}'] = m.groups()
-    tsims = [float(l.split('|')[8]) for l in t.splitlines() if l.startswith('| 20')]
-    V.setdefault('tsims', []).extend(tsims)
+    V.setdefault('tsims', []).extend(float(c[8]) for c in ROWS[k])
 n1, n2 = int(V['n1']), int(V['n2'])
 cm = subprocess.run(['/usr/bin/python3', 'scripts/growth_cost_model.py', '--N', '300', *F],
                     capture_output=True, text=True, check=True).stdout
@@ -71,7 +73,8 @@ cpu_over = float([l for l in P[2].splitlines() if l.startswith('| **all pieces**
 V['rate2b'] = f"{(cpu_over - 1722 * (1 - 0.227)) / spheres:.2f}"
 left2 = sum(k + 1 for k in range(n2, 300))
 V['tot2lo'] = f"{(int(V['cpu2']) - 1722 * (1 - 0.227) + float(V['rate2b']) * left2) / 86400:.2f}"
-V['tot2'] = f"~{V['tot2lo']}-{V['tot2']}"
+V['tot2hi'] = V['tot2']
+V['tot2'] = f"~{V['tot2lo']}-{V['tot2hi']}"
 qv = float(re.search(r'past that ([\d.e+-]+) s', cm).group(1))
 V['q'] = f"{qv:.2e}".replace('e-04', 'e-4')
 rows = {}
@@ -160,10 +163,11 @@ sub(r'whose pieces average [\d.]+-[\d.]+e-4 s of simulated time',
 # holds the exact one), and the seeds' radii percentiles
 pace = float(re.search(r'at P = ([\d.e+]+)', cm).group(1))
 rnd = float(V['rnd_d'])
+rnd_xeon = f"{rnd * pace / XEON:.1f}"
 sub(r'the model takes [\d.]+e6\n  particle-steps/s', f"the model takes {pace / 1e6:.1f}e6\n  particle-steps/s")
 sub(r"at the Xeon's ~7\.9e6 a random seed takes ~[\d.]+(\s+)days",
-    f"at the Xeon's ~7.9e6 a random seed takes ~{rnd * pace / 7.9e6:.1f}\\g<1>days")
-totals = [float(V['tot1']), float(V['tot2lo']), float(V['tot2'].split('-')[1]), float(V['model1']), float(V['model2'])]
+    f"at the Xeon's ~7.9e6 a random seed takes ~{rnd_xeon}\\g<1>days")
+totals = [float(V['tot1']), float(V['tot2lo']), float(V['tot2hi']), float(V['model1']), float(V['model2'])]
 lo, hi = min(totals), max(totals)
 ref = 1.06e7 / 86400
 fast_lo, fast_hi = int(ref / hi // 5 * 5), int(-(-ref / lo // 5) * 5)
@@ -208,7 +212,7 @@ cells = rows_h[-1].split('|')
 host = cells[1].strip().split(' (')[0]
 spans, paces = [], []
 for k in (1, 2):
-    mine = [l.split('|') for l in P[k].splitlines() if l.startswith('| 20') and host in l.split('|')[1]]
+    mine = [c for c in ROWS[k] if host in c[1]]
     assert mine, f'no piece of seed {k} names the latest host "{host}"'
     first, last = mine[0][2].split()[0].split('-')[0], mine[-1][2].split()[0].split('-')[-1]
     spans.append(f'{first}-{last}')
@@ -219,31 +223,36 @@ s = s[:i] + '\n'.join(rows_h) + s[j:]
 md_path, md = p, s
 p = 'README.md'
 r = open(p).read()
-r, n = re.subn(r'\(extrapolated from growths to N = \d+ and N = \d+ so far\)',
-               f"(extrapolated from growths to N = {n1} and N = {n2} so far)", r)
-assert n == 1
-r, n = re.subn(r'\([\d.]+ days on average for a random seed, 10-90% [\d.]+-[\d.]+ days;',
-               f"({float(V['rnd_d']):.1f} days on average for a random seed, 10-90% {V['p10r']}-{V['p90r']} days;", r)
-assert n == 1
-r, n = re.subn(r'[\d.]+e6 particle-steps/s over the', f"{pace / 1e6:.1f}e6 particle-steps/s over the", r)
-assert n == 1
-r, n = re.subn(r'\(~[\d.]+ days for a(\s+)random seed at its pace\)', f"(~{rnd * pace / 7.9e6:.1f} days for a\\g<1>random seed at its pace)", r)
-assert n == 1
+
+
+def sub_readme(pattern, repl):
+    """Rewrite the one match of pattern in README.md's text."""
+    global r
+    r, n = re.subn(pattern, repl, r)
+    assert n == 1, pattern
+
+
+sub_readme(r'\(extrapolated from growths to N = \d+ and N = \d+ so far\)',
+           f"(extrapolated from growths to N = {n1} and N = {n2} so far)")
+sub_readme(r'\([\d.]+ days on average for a random seed, 10-90% [\d.]+-[\d.]+ days;',
+           f"({float(V['rnd_d']):.1f} days on average for a random seed, 10-90% {V['p10r']}-{V['p90r']} days;")
+sub_readme(r'[\d.]+e6 particle-steps/s over the', f"{pace / 1e6:.1f}e6 particle-steps/s over the")
+sub_readme(r'\(~[\d.]+ days for a(\s+)random seed at its pace\)', f"(~{rnd_xeon} days for a\\g<1>random seed at its pace)")
 # the 2.6 GHz Zen 4's paces, 7.8e6 and 5.1e6 ("Hosts")
-r, n = re.subn(r"of the Xeon's pace(\s+)\(~[\d.]+-[\d.]+ days\)",
-               f"of the Xeon's pace\\g<1>(~{rnd * pace / 7.8e6:.1f}-{rnd * pace / 5.1e6:.1f} days)", r)
-assert n == 1
+sub_readme(r"of the Xeon's pace(\s+)\(~[\d.]+-[\d.]+ days\)",
+           f"of the Xeon's pace\\g<1>(~{rnd * pace / 7.8e6:.1f}-{rnd * pace / 5.1e6:.1f} days)")
 n300_eta = rng([e for f, n, e, c in E if f.startswith('N300')])
 n300_cap = rng([c for f, n, e, c in E if f.startswith('N300')])
 n100_eta, n100_cap = rng([e for f, n, e, c in E if f.startswith('N100')]), rng([c for f, n, e, c in E if f.startswith('N100')])
-r, n = re.subn(r'`eta` gave [\d.]+-[\d.]+\nof the time taken and `at the cap` [\d.]+-[\d.]+; for a growth to N = 100,\n[\d.]+-[\d.]+ and [\d.]+-[\d.]+ ',
-               f"`eta` gave {n300_eta}\nof the time taken and `at the cap` {n300_cap}; for a growth to N = 100,\n{n100_eta} and {n100_cap} ", r)
-assert n == 1
+sub_readme(r'`eta` gave [\d.]+-[\d.]+\nof the time taken and `at the cap` [\d.]+-[\d.]+; for a growth to N = 100,\n'
+           r'[\d.]+-[\d.]+ and [\d.]+-[\d.]+ ',
+           f"`eta` gave {n300_eta}\nof the time taken and `at the cap` {n300_cap}; for a growth to N = 100,\n{n100_eta} and "
+           f"{n100_cap} ")
 open(f'{R}/cost_model/N300.txt', 'w').write(cm)
 open(md_path, 'w').write(md)
 open(p, 'w').write(r)
 
-per_sphere = [float(l.split('|')[11]) for k in (1, 2) for l in P[k].splitlines() if l.startswith('| 20')]
+per_sphere = [float(c[11]) for k in (1, 2) for c in ROWS[k]]
 print(f"by hand: the latest host's pace is {min(paces):.1f}-{max(paces):.1f}e6 particle-steps/s (check the pace "
       f"paragraph and results/engine_benchmark.md); the pieces cost {min(per_sphere):.2f}-{max(per_sphere):.2f} s per "
       f"sphere in motion (check the Summary's range, which leaves out the slow hosts)")
