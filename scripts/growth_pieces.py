@@ -48,11 +48,16 @@ def sci(x, digits=3):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("file", help="growth file (FILE.partial or a finished FILE); its sidecar is FILE.json")
+    ap.add_argument("file", help="growth file (FILE.partial or a finished FILE; FILE "
+                    "alone means FILE.partial while the growth is unfinished); its sidecar is FILE.json")
     ap.add_argument("--pieces", help="pieces file (default: FILE.pieces.tsv, '.partial' dropped)")
     ap.add_argument("--N", type=int, default=None, help="extrapolate to N spheres (default: the sidecar's N)")
     args = ap.parse_args()
 
+    if not os.path.exists(args.file + ".json") and os.path.exists(args.file + ".partial.json"):
+        args.file += ".partial"  # a growth still under way: its checkpoint
+    if not os.path.exists(args.file + ".json"):
+        sys.exit(f"growth_pieces: no sidecar {args.file}.json (nor a checkpoint {args.file}.partial.json)")
     with open(args.file + ".json") as f:
         meta = json.load(f)
     if meta.get("M", 1) != 1:
