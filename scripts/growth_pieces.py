@@ -57,7 +57,8 @@ def main():
     if not os.path.exists(args.file + ".json") and os.path.exists(args.file + ".partial.json"):
         args.file += ".partial"  # a growth still under way: its checkpoint
     if not os.path.exists(args.file + ".json"):
-        sys.exit(f"growth_pieces: no sidecar {args.file}.json (nor a checkpoint {args.file}.partial.json)")
+        also = "" if args.file.endswith(".partial") else f" (nor a checkpoint {args.file}.partial.json)"
+        sys.exit(f"growth_pieces: no sidecar {args.file}.json{also}")
     with open(args.file + ".json") as f:
         meta = json.load(f)
     if meta.get("M", 1) != 1:
