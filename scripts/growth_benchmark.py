@@ -16,6 +16,10 @@ Each run that gets a growth further appends a line to FILE.pieces.tsv (N at
 its stop, the growth's CPU time so far, when, the binary and the host; the
 file starts with where the growth started), from which
 `scripts/growth_pieces.py FILE` tables the cost of a growth run in pieces.
+With `--session-log LOG` the run also appends to LOG a header line (when,
+the binary, the host, the note, N at its start and stop) and what dustagg
+grow wrote to stderr, less its minute-by-minute "in progress" lines: the
+work log of a growth run in pieces, one block per run.
 
 Aggregates grown elsewhere (e.g. the aggregates of a fragment library, which
 are grown the same way) are summarised with `--files A.txt B.txt ...`.
@@ -71,26 +75,54 @@ def host_name():
     return platform.processor() or platform.machine()
 
 
+def run_description(started, binary, note):
+    """When (from started to now, UTC), which binary, which host and the note: one run of a growth."""
+    now = datetime.datetime.now(datetime.timezone.utc)
+    when = f"{started:%Y-%m-%d %H:%M}-{now:%H:%M} UTC" if started.date() == now.date() else \
+        f"{started:%Y-%m-%d %H:%M}-{now:%Y-%m-%d %H:%M} UTC"
+    version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
+    return f"{when}, {version} ({os.path.abspath(binary)}), {host_name()}" + (f", {note}" if note else "")
+
+
 def record_piece(path, start, started, binary, note):
     """Append this run's piece to path.pieces.tsv if it got the growth further (read by growth_pieces.py)."""
     end = growth_state(path)
     if end is None or end[1] is None or start[1] is None or end[0] <= start[0]:
         return
     pieces = path + ".pieces.tsv"
-    now = datetime.datetime.now(datetime.timezone.utc)
     lines = []
     if not os.path.exists(pieces):
         lines += ["# The pieces of a growth, one line per run that got it further: N at its stop, the sidecar's\n",
                   "# cpu_time_s there [s] (CPU of the growth so far), and when and where it ran. The first line is\n",
                   "# where the growth started. Written by scripts/growth_benchmark.py, read by scripts/growth_pieces.py.\n",
                   "# N\tcpu_so_far_s\trun\n", f"{start[0]}\t{start[1]:.1f}\tstart\n"]
-    when = f"{started:%Y-%m-%d %H:%M}-{now:%H:%M} UTC" if started.date() == now.date() else \
-        f"{started:%Y-%m-%d %H:%M}-{now:%Y-%m-%d %H:%M} UTC"
-    version = subprocess.run([binary, "--version"], capture_output=True, text=True).stdout.strip()
-    what = f"{when}, {version} ({os.path.abspath(binary)}), {host_name()}" + (f", {note}" if note else "")
-    lines.append(f"{end[0]}\t{end[1]:.1f}\t{what}\n")
+    lines.append(f"{end[0]}\t{end[1]:.1f}\t{run_description(started, binary, note)}\n")
     with open(pieces, "a") as f:
         f.writelines(lines)
+
+
+def record_session_log(log, path, start, started, binary, note, lines):
+    """Append to log a header for this run and the lines it wrote, less the "in progress" ones."""
+    end = growth_state(path)
+    stop = f", stopped at N = {end[0]}" if end else ""
+    with open(log, "a") as f:
+        f.write(f"# session of {run_description(started, binary, note)}; resumed at N = {start[0]}{stop}\n")
+        f.writelines(line for line in lines if not re.search(r" \d+/\d+ in progress( attempt \d+)?: ", line))
+
+
+def run_passing_stderr(cmd, lines):
+    """Run cmd with its stderr passed on line by line and kept in lines; its exit status."""
+    with subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True, bufsize=1) as p:
+        try:
+            for line in p.stderr:
+                sys.stderr.write(line)
+                sys.stderr.flush()
+                lines.append(line)
+        except KeyboardInterrupt:  # as subprocess.run does: stop dustagg grow (its checkpoint is kept)
+            p.kill()
+            lines.extend(p.stderr)
+            raise
+    return p.returncode
 
 
 def main():
@@ -109,6 +141,8 @@ def main():
                     help="pass to dustagg grow: stop before a collision that, run to the cap, would end past SECONDS "
                          "of wall time (the same exit)")
     ap.add_argument("--piece-note", default="", help="added to this run's line in FILE.pieces.tsv (e.g. the build)")
+    ap.add_argument("--session-log", metavar="LOG",
+                    help="append this run's header and dustagg grow's stderr (less the in-progress lines) to LOG")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
     args = ap.parse_args()
     if not args.files and not args.out:
@@ -125,8 +159,10 @@ def main():
             for o in args.set:
                 cmd += ["--set", o]
             smaller = None if args.from_scratch else largest_finished_below(args.out, n, args.seed)
+            lines = []
             if smaller:
-                print(f"growth_benchmark: N = {n} goes on from {smaller} (--extend)", file=sys.stderr)
+                lines.append(f"growth_benchmark: N = {n} goes on from {smaller} (--extend)\n")
+                print(lines[-1], end="", file=sys.stderr)
                 cmd += ["--extend", smaller]
             if args.stop_after is not None:
                 cmd += ["--stop-after", repr(args.stop_after)]
@@ -135,9 +171,11 @@ def main():
             start = growth_state(path) or (growth_state(smaller) if smaller else None) or (1, 0.0)
             started = datetime.datetime.now(datetime.timezone.utc)
             try:
-                rc = subprocess.run(cmd).returncode
+                rc = run_passing_stderr(cmd, lines) if args.session_log else subprocess.run(cmd).returncode
             finally:  # also on Ctrl-C: what the checkpoint holds is this run's piece
                 record_piece(path, start, started, args.binary, args.piece_note)
+                if args.session_log:
+                    record_session_log(args.session_log, path, start, started, args.binary, args.piece_note, lines)
             if rc == 3:  # stopped by --stop-after or --stop-before, checkpoint kept
                 print(f"growth_benchmark: N = {n} stopped (--stop-after or --stop-before); run the same command "
                       "again to go on",
