@@ -16,7 +16,8 @@ of the sessions on the latest host. The script
   from the cost model: the Summary, the N = 300 section, the cost-model
   section (it adds a row to the history table), the ranges of the backtest,
   "Collisions that run to the full 5e-4 s", the speed-up over the reference
-  code, and the latest host's row of "Hosts" (its collisions and pace);
+  code, the Summary's date (the label's), and the latest host's row of
+  "Hosts" (its sessions, which are DATES, its collisions and its pace);
 - rewrites the same numbers in README.md: "extrapolated from growths to
   N = ..", the cluster budget, and the ETA ranges.
 It finds the old numbers by pattern, so it runs on the text as the last
@@ -217,9 +218,10 @@ for k in (1, 2):
     first, last = mine[0][2].split()[0].split('-')[0], mine[-1][2].split()[0].split('-')[-1]
     spans.append(f'{first}-{last}')
     paces += [float(c[10]) / 1e6 for c in mine]
-cells[3], cells[4] = f" {'; '.join(spans)} ", f" {min(paces):.1f}-{max(paces):.1f} "
+cells[2], cells[3], cells[4] = f" {sessions} ", f" {'; '.join(spans)} ", f" {min(paces):.1f}-{max(paces):.1f} "
 rows_h[-1] = '|'.join(cells)
 s = s[:i] + '\n'.join(rows_h) + s[j:]
+sub(r'## Summary \(\d{4}-\d\d-\d\d\)', f"## Summary ({label.split()[0]})")
 md_path, md = p, s
 p = 'README.md'
 r = open(p).read()
@@ -254,5 +256,5 @@ open(p, 'w').write(r)
 
 per_sphere = [float(c[11]) for k in (1, 2) for c in ROWS[k]]
 print(f"by hand: the latest host's pace is {min(paces):.1f}-{max(paces):.1f}e6 particle-steps/s (check the pace "
-      f"paragraph and results/engine_benchmark.md); the pieces cost {min(per_sphere):.2f}-{max(per_sphere):.2f} s per "
+      f"paragraph and results/engine_benchmark.md, and that both give the dates {sessions}); the pieces cost {min(per_sphere):.2f}-{max(per_sphere):.2f} s per "
       f"sphere in motion (check the Summary's range, which leaves out the slow hosts)")
