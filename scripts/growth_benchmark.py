@@ -106,7 +106,8 @@ def record_session_log(log, path, start, started, binary, note, lines):
     end = growth_state(path)
     stop = f", stopped at N = {end[0]}" if end else ""
     with open(log, "a") as f:
-        f.write(f"# session of {run_description(started, binary, note)}; resumed at N = {start[0]}{stop}\n")
+        began = "resumed" if start[0] > 1 else "started"
+        f.write(f"# session of {run_description(started, binary, note)}; {began} at N = {start[0]}{stop}\n")
         f.writelines(line for line in lines if not re.search(r" \d+/\d+ in progress( attempt \d+)?: ", line))
 
 
