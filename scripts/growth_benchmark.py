@@ -84,9 +84,9 @@ def run_description(started, binary, note):
     return f"{when}, {version} ({os.path.abspath(binary)}), {host_name()}" + (f", {note}" if note else "")
 
 
-def record_piece(path, start, started, binary, note):
-    """Append this run's piece to path.pieces.tsv if it got the growth further (read by growth_pieces.py)."""
-    end = growth_state(path)
+def record_piece(path, start, end, what):
+    """Append this run's piece (what: run_description) to path.pieces.tsv if it got the growth from start to a
+    larger end (growth_state's), for growth_pieces.py."""
     if end is None or end[1] is None or start[1] is None or end[0] <= start[0]:
         return
     pieces = path + ".pieces.tsv"
@@ -96,18 +96,18 @@ def record_piece(path, start, started, binary, note):
                   "# cpu_time_s there [s] (CPU of the growth so far), and when and where it ran. The first line is\n",
                   "# where the growth started. Written by scripts/growth_benchmark.py, read by scripts/growth_pieces.py.\n",
                   "# N\tcpu_so_far_s\trun\n", f"{start[0]}\t{start[1]:.1f}\tstart\n"]
-    lines.append(f"{end[0]}\t{end[1]:.1f}\t{run_description(started, binary, note)}\n")
+    lines.append(f"{end[0]}\t{end[1]:.1f}\t{what}\n")
     with open(pieces, "a") as f:
         f.writelines(lines)
 
 
-def record_session_log(log, path, start, started, binary, note, lines):
-    """Append to log a header for this run and the lines it wrote, less the "in progress" ones."""
-    end = growth_state(path)
+def record_session_log(log, start, end, what, lines):
+    """Append to log a header for this run (what: run_description; start, end: growth_state's) and the lines it
+    wrote, less the "in progress" ones."""
     stop = f", stopped at N = {end[0]}" if end else ""
     with open(log, "a") as f:
         began = "resumed" if start[0] > 1 else "started"
-        f.write(f"# session of {run_description(started, binary, note)}; {began} at N = {start[0]}{stop}\n")
+        f.write(f"# session of {what}; {began} at N = {start[0]}{stop}\n")
         f.writelines(line for line in lines if not re.search(r" \d+/\d+ in progress( attempt \d+)?: ", line))
 
 
@@ -174,9 +174,10 @@ def main():
             try:
                 rc = run_passing_stderr(cmd, lines) if args.session_log else subprocess.run(cmd).returncode
             finally:  # also on Ctrl-C: what the checkpoint holds is this run's piece
-                record_piece(path, start, started, args.binary, args.piece_note)
+                end, what = growth_state(path), run_description(started, args.binary, args.piece_note)
+                record_piece(path, start, end, what)
                 if args.session_log:
-                    record_session_log(args.session_log, path, start, started, args.binary, args.piece_note, lines)
+                    record_session_log(args.session_log, start, end, what, lines)
             if rc == 3:  # stopped by --stop-after or --stop-before, checkpoint kept
                 print(f"growth_benchmark: N = {n} stopped (--stop-after or --stop-before); run the same command "
                       "again to go on",
