@@ -83,6 +83,22 @@ def sign_flip_p(diff, rng, n_perm=PERMUTATIONS):
     return hits / (n_perm + 1)
 
 
+def compare(xa, xb, rng):
+    """One metric's values in A and B, paired by seed (xa[i], xb[i] from seed i): the means and their standard
+    errors, z of the difference of the means, z of the mean per-seed difference and its sign-flip p-value, the
+    correlation r across seeds, and the KS D with its permutation p-value."""
+    ea, eb = xa.std(ddof=1) / math.sqrt(len(xa)), xb.std(ddof=1) / math.sqrt(len(xb))
+    diff = xa - xb
+    ed = diff.std(ddof=1) / math.sqrt(len(diff))
+    p_paired = sign_flip_p(diff, rng) if ed > 0 else 1.0  # before the KS draws: the order of the random stream
+    d, p = ks_permutation(xa, xb, rng)
+    return {"mean_a": xa.mean(), "se_a": ea, "mean_b": xb.mean(), "se_b": eb,
+            "z": (xa.mean() - xb.mean()) / math.hypot(ea, eb) if math.hypot(ea, eb) > 0 else 0.0,
+            "z_paired": diff.mean() / ed if ed > 0 else 0.0, "p_paired": p_paired,
+            "r": float(np.corrcoef(xa, xb)[0, 1]) if xa.std() > 0 and xb.std() > 0 else 0.0,
+            "ks_d": d, "ks_p": p}
+
+
 def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow=True):
     if patterns:
         tried = [pat.format(seed=seed) for pat in patterns]
@@ -156,17 +172,10 @@ def main():
     rng = np.random.default_rng(20261220)  # the permutations: a fixed stream, so the report is reproducible
     a, b = np.array(data["A"]), np.array(data["B"])
     for k, name in enumerate(METRICS):
-        xa, xb = a[:, k], b[:, k]
-        ea, eb = xa.std(ddof=1) / math.sqrt(len(xa)), xb.std(ddof=1) / math.sqrt(len(xb))
-        z = (xa.mean() - xb.mean()) / math.hypot(ea, eb) if math.hypot(ea, eb) > 0 else 0.0
-        diff = xa - xb
-        ed = diff.std(ddof=1) / math.sqrt(len(diff))
-        zp = diff.mean() / ed if ed > 0 else 0.0
-        r = float(np.corrcoef(xa, xb)[0, 1]) if xa.std() > 0 and xb.std() > 0 else 0.0
-        pp = sign_flip_p(diff, rng) if ed > 0 else 1.0
-        d, p = ks_permutation(xa, xb, rng)
-        lines.append(f"| {name} | {xa.mean():.4f} +- {ea:.4f} | {xb.mean():.4f} +- {eb:.4f} | {z:+.2f} | {zp:+.2f} | "
-                     f"{pp:.3f} | {r:+.2f} | {d:.3f} | {p:.3f} |")
+        c = compare(a[:, k], b[:, k], rng)
+        lines.append(f"| {name} | {c['mean_a']:.4f} +- {c['se_a']:.4f} | {c['mean_b']:.4f} +- {c['se_b']:.4f} "
+                     f"| {c['z']:+.2f} | {c['z_paired']:+.2f} | {c['p_paired']:.3f} | {c['r']:+.2f} | {c['ks_d']:.3f} "
+                     f"| {c['ks_p']:.3f} |")
     lines += ["", f"paired p: sign-flip permutation test of the mean per-seed difference; KS p: permutation "
                   f"p-value of D (the pooled values relabelled); {PERMUTATIONS} random draws each, so a p-value "
                   f"is known to about +-{2 * math.sqrt(0.25 / PERMUTATIONS):.3f}. z-values refer to the normal "

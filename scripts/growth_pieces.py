@@ -96,7 +96,8 @@ def main():
         print(f"| {label} | {collisions} ({len(c)}) | {cpu:.0f} | {cpu / len(c) / 60:.1f} | {so_far} "
               f"| {sci(statistics.mean(steps))}{spread} | {capped} "
               f"| {sci(statistics.mean(r['simulated_time_s'] for r in c), 2)} "
-              f"| {statistics.mean(r['speed_cm_s'] for r in c):.1f} | {sci(work / cpu)} | {cpu / spheres:.2f} |")
+              f"| {statistics.mean(r['speed_cm_s'] for r in c):.1f} | {sci(work / cpu) if cpu > 0 else '-'} "
+              f"| {cpu / spheres:.2f} |")  # '-': a piece too short for the 0.1 s of the pieces file
         return cpu / spheres
 
     for (n0, cpu0, _), (n1, cpu1, what) in zip(pieces, pieces[1:]):

@@ -29,3 +29,14 @@ dustagg_test(growth DEPS dustagg_io dustagg_growth dustagg_experiments nlohmann_
 add_dependencies(test_growth dustagg)
 dustagg_test(weld DEPS dustagg_io dustagg_growth dustagg_experiments nlohmann_json::nlohmann_json)
 add_dependencies(test_weld dustagg)
+
+# The Python scripts of the studies and benchmarks (scripts/): one ctest per tests/scripts/test_*.py, run by the
+# Debian python3 that setup.sh gives numpy to (the python3 first on PATH may be another build without it).
+set(DUSTAGG_PYTHON /usr/bin/python3 CACHE FILEPATH "python3 with numpy, for the script tests")
+file(GLOB script_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_*.py)
+foreach(test_file ${script_tests})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_test(NAME scripts.${name} COMMAND ${DUSTAGG_PYTHON} -m unittest -v ${name}
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/scripts)
+  set_tests_properties(scripts.${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "DUSTAGG_BINARY=$<TARGET_FILE:dustagg>;PYTHONDONTWRITEBYTECODE=1")
+endforeach()

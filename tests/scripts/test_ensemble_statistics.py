@@ -1,0 +1,96 @@
+"""The statistics of scripts/ensemble_compare.py (the validation studies' verdicts) against closed forms and
+exact enumerations."""
+import itertools
+import math
+import unittest
+
+import numpy as np
+
+import script_path  # noqa: F401  (puts scripts/ on sys.path)
+import ensemble_compare as ec
+
+
+def ks_brute_force(a, b):
+    """D by direct counting at every pooled value: max |#(a <= x)/n_a - #(b <= x)/n_b|."""
+    return max(abs(sum(v <= x for v in a) / len(a) - sum(v <= x for v in b) / len(b)) for x in list(a) + list(b))
+
+
+class KsStatistic(unittest.TestCase):
+    def test_closed_forms(self):
+        self.assertEqual(ec.ks_statistic(np.array([1.0, 2, 3]), np.array([4.0, 5, 6])), 1.0)
+        self.assertEqual(ec.ks_statistic(np.array([1.0, 2, 3, 4]), np.array([3.0, 4, 5, 6])), 0.5)
+        self.assertEqual(ec.ks_statistic(np.array([1.0, 2, 3]), np.array([3.0, 1, 2])), 0.0)
+        # unequal sizes: the largest gap is at x = 2, F_a = 1, F_b = 1/3
+        self.assertAlmostEqual(ec.ks_statistic(np.array([1.0, 2]), np.array([1.5, 2.5, 3.5])), 2 / 3, places=15)
+
+    def test_matches_direct_count_with_ties(self):
+        rng = np.random.default_rng(7)
+        for _ in range(50):
+            a = rng.integers(0, 5, size=rng.integers(3, 12)).astype(float)  # a discrete metric: many ties
+            b = rng.integers(0, 5, size=rng.integers(3, 12)).astype(float)
+            self.assertAlmostEqual(ec.ks_statistic(a, b), ks_brute_force(a, b), places=12)
+
+
+class PermutationPValues(unittest.TestCase):
+    """The Monte Carlo p-values against the exact ones from all relabellings / sign patterns; the estimate of p
+    from n draws has a standard deviation sqrt(p (1 - p) / n), and the tolerance is 5 of those."""
+
+    def assert_estimates(self, estimate, exact, n):
+        self.assertLess(abs(estimate - exact), 5 * math.sqrt(exact * (1 - exact) / n) + 1 / n,
+                        f"estimate {estimate}, exact {exact}")
+
+    def test_ks_separated_samples(self):
+        # 3 + 3 values, fully separated: D = 1 only for the observed split and its mirror, p = 2 / C(6, 3)
+        a, b = np.array([1.0, 2, 3]), np.array([4.0, 5, 6])
+        d, p = ec.ks_permutation(a, b, np.random.default_rng(1))
+        self.assertEqual(d, 1.0)
+        self.assert_estimates(p, 2 / 20, ec.PERMUTATIONS)
+
+    def test_ks_with_ties_against_enumeration(self):
+        a, b = np.array([0.0, 1, 1, 2, 2]), np.array([1.0, 2, 2, 3, 3, 3])
+        pooled = np.concatenate([a, b])
+        d_obs = ec.ks_statistic(a, b)
+        splits = list(itertools.combinations(range(len(pooled)), len(a)))
+        hits = sum(ec.ks_statistic(pooled[list(s)], np.delete(pooled, s)) >= d_obs - 1e-12 for s in splits)
+        exact = hits / len(splits)
+        self.assertGreater(exact, 0.01)  # a case where the p-value is neither trivial nor tiny
+        self.assertLess(exact, 0.5)
+        d, p = ec.ks_permutation(a, b, np.random.default_rng(2))
+        self.assertEqual(d, d_obs)
+        self.assert_estimates(p, exact, ec.PERMUTATIONS)
+
+    def test_sign_flip_against_enumeration(self):
+        diff = np.array([0.3, -0.1, 0.5, 0.2, 0.4, -0.2, 0.1, 0.6, 0.05, 0.15])
+        obs = abs(diff.mean())
+        patterns = itertools.product([-1.0, 1.0], repeat=len(diff))
+        exact = sum(abs((np.array(s) * diff).mean()) >= obs - 1e-15 for s in patterns) / 2 ** len(diff)
+        self.assertGreater(exact, 0.005)
+        self.assertLess(exact, 0.2)
+        self.assert_estimates(ec.sign_flip_p(diff, np.random.default_rng(3)), exact, ec.PERMUTATIONS)
+
+
+class Compare(unittest.TestCase):
+    def test_hand_computed_values(self):
+        c = ec.compare(np.array([1.0, 2, 3, 4]), np.array([2.0, 2, 4, 4]), np.random.default_rng(4))
+        self.assertAlmostEqual(c["mean_a"], 2.5)
+        self.assertAlmostEqual(c["se_a"], math.sqrt(5 / 3) / 2)  # sample s.d. sqrt(5/3), 4 values
+        self.assertAlmostEqual(c["mean_b"], 3.0)
+        self.assertAlmostEqual(c["se_b"], math.sqrt(4 / 3) / 2)
+        self.assertAlmostEqual(c["z"], -0.5 / math.sqrt(0.75))
+        # per-seed differences -1, 0, -1, 0: mean -1/2, s.e. sqrt(1/3) / 2
+        self.assertAlmostEqual(c["z_paired"], -0.5 / (math.sqrt(1 / 3) / 2))
+        self.assertAlmostEqual(c["r"], 2 / math.sqrt(5))
+        self.assertAlmostEqual(c["ks_d"], 0.25)
+        # sign flips of (-1, 0, -1, 0): |mean| = 1/2 only when both -1 keep one sign: p = 2 / 4 exactly
+        self.assertAlmostEqual(c["p_paired"], 0.5, delta=5 * math.sqrt(0.25 / ec.PERMUTATIONS))
+
+    def test_identical_ensembles(self):
+        x = np.array([0.3, 0.35, 0.32, 0.31])
+        c = ec.compare(x, x.copy(), np.random.default_rng(5))
+        self.assertEqual((c["z"], c["z_paired"], c["p_paired"], c["ks_d"]), (0.0, 0.0, 1.0, 0.0))
+        self.assertAlmostEqual(c["r"], 1.0)
+        self.assertEqual(c["ks_p"], 1.0)
+
+
+if __name__ == "__main__":
+    unittest.main()

@@ -1,0 +1,114 @@
+"""scripts/growth_benchmark.py with the real dustagg: a growth run in pieces (--stop-after, resumed) keeps its
+pieces file and session log right, ends in the aggregate of an uninterrupted run, and its table has the sidecar's
+numbers; the session log drops exactly dustagg grow's "in progress" lines."""
+import filecmp
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import script_path
+import growth_benchmark as gb
+
+SCRIPT = os.path.join(script_path.SCRIPTS, "growth_benchmark.py")
+
+
+def bench(out, *args):
+    return subprocess.run([sys.executable, SCRIPT, "--binary", script_path.BINARY, "--seed", "1", "--out", out, *args],
+                          capture_output=True, text=True)
+
+
+def data_lines(path):
+    with open(path) as f:
+        return [line.rstrip("\n").split("\t") for line in f if not line.startswith("#")]
+
+
+class GrowthBenchmark(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.out = os.path.join(self.dir.name, "pieces")
+        self.log = os.path.join(self.dir.name, "session.log")
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_a_growth_in_pieces(self):
+        # --stop-after 0.0001 s: each run stops after its first collision, with the status 3 that says "go on"
+        for _ in range(2):
+            r = bench(self.out, "--sizes", "4", "--stop-after", "0.0001", "--session-log", self.log, "--piece-note", "note x")
+            self.assertEqual(r.returncode, 3, r.stderr)
+            self.assertIn("run the same command again to go on", r.stderr)
+        r = bench(self.out, "--sizes", "4", "--session-log", self.log, "--piece-note", "note x")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        path = os.path.join(self.out, "N4_seed1.txt")
+        with open(path + ".json") as f:
+            meta = json.load(f)
+        self.assertTrue(meta["complete"])
+
+        pieces = data_lines(path + ".pieces.tsv")
+        self.assertEqual([p[0] for p in pieces], ["1", "2", "3", "4"])
+        self.assertEqual(pieces[0][1:], ["0.0", "start"])
+        self.assertEqual(pieces[-1][1], f"{meta['cpu_time_s']:.1f}")
+        cpu = [float(p[1]) for p in pieces]
+        self.assertEqual(cpu, sorted(cpu))
+        for p in pieces[1:]:
+            self.assertRegex(p[2], r"^\d{4}-\d\d-\d\d \d\d:\d\d-.* UTC, dustagg .*, note x$")
+
+        with open(self.log) as f:
+            headers = [line for line in f if line.startswith("# session of ")]
+        self.assertEqual([h.split("; ")[-1].strip() for h in headers],
+                         ["started at N = 1, stopped at N = 2", "resumed at N = 2, stopped at N = 3",
+                          "resumed at N = 3, stopped at N = 4"])
+
+        # a resumed run equals an uninterrupted one
+        whole = os.path.join(self.dir.name, "whole")
+        r2 = bench(whole, "--sizes", "4")
+        self.assertEqual(r2.returncode, 0, r2.stderr)
+        self.assertTrue(filecmp.cmp(path, os.path.join(whole, "N4_seed1.txt"), shallow=False))
+
+        # the table: 3 collisions and their total steps, from the sidecar
+        steps = sum(c["steps"] for c in meta["collisions"])
+        row = next(line for line in r.stdout.splitlines() if line.startswith("| 4 |"))
+        cells = [c.strip() for c in row.strip("|").split("|")]
+        self.assertEqual(cells[4], "3")
+        self.assertEqual(cells[5], f"{steps:.3g}")
+
+        # the growth's pieces, read back by growth_pieces.py
+        t = subprocess.run([sys.executable, os.path.join(script_path.SCRIPTS, "growth_pieces.py"), path],
+                           capture_output=True, text=True)
+        self.assertEqual(t.returncode, 0, t.stderr)
+        self.assertIn(f"Finished at N = 4: {meta['cpu_time_s']:.0f} s of CPU", t.stdout)
+
+    def test_a_larger_size_extends_a_finished_smaller_one(self):
+        self.assertEqual(bench(self.out, "--sizes", "3").returncode, 0)
+        r = bench(self.out, "--sizes", "3", "5", "--session-log", self.log)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("N = 5 goes on from " + os.path.join(self.out, "N3_seed1.txt") + " (--extend)", r.stderr)
+        with open(os.path.join(self.out, "N3_seed1.txt.json")) as f:
+            cpu3 = json.load(f)["cpu_time_s"]
+        pieces = data_lines(os.path.join(self.out, "N5_seed1.txt.pieces.tsv"))
+        self.assertEqual(pieces[0], ["3", f"{cpu3:.1f}", "start"])
+        self.assertEqual(pieces[-1][0], "5")
+        self.assertEqual(len([line for line in r.stdout.splitlines() if re.match(r"\| [35] \|", line)]), 2)
+
+    def test_session_log_drops_exactly_the_progress_lines(self):
+        # dustagg grow's own progress lines (one every 0.01 s of wall time), not a copy of their format
+        p = subprocess.run([script_path.BINARY, "grow", "--N", "3", "--seed", "1", "--out",
+                            os.path.join(self.dir.name, "g.txt"), "--progress-every", "0.01"],
+                           capture_output=True, text=True)
+        self.assertEqual(p.returncode, 0, p.stderr)
+        lines = p.stderr.splitlines(keepends=True)
+        progress = [line for line in lines if "in progress" in line]
+        self.assertGreater(len(progress), 0)
+        gb.record_session_log(self.log, (1, 0.0), (3, 1.0), "what", lines)
+        with open(self.log) as f:
+            kept = f.readlines()
+        self.assertEqual(kept, ["# session of what; started at N = 1, stopped at N = 3\n"]
+                         + [line for line in lines if line not in progress])
+
+
+if __name__ == "__main__":
+    unittest.main()
