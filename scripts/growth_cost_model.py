@@ -40,6 +40,11 @@ def load(path):
     return meta, radius
 
 
+def step_scale(cfg):
+    """s = c dmax / sqrt(kappa) of a growth's resolved configuration: dt_k = s / (extreme_factor v_eff,k)."""
+    return cfg["engine"]["c"] * cfg["stiffness"]["dmax"] / math.sqrt(cfg["stiffness"]["kappa"])
+
+
 def extreme_factor(r):
     """r_max,k^(1/2) / r_min,k^(3/2) over the spheres 0..k, per k (columns)."""
     return np.sqrt(np.maximum.accumulate(r, axis=-1)) / np.minimum.accumulate(r, axis=-1) ** 1.5
@@ -60,7 +65,7 @@ def main():
             raise SystemExit(f"{f}: another monomer distribution or temperature than {runs[0][0]}")
     mono, stiff = cfg["monomer"], cfg["stiffness"]
     rho, temperature = cfg["material"]["density"], cfg["growth"]["T"]
-    s = cfg["engine"]["c"] * stiff["dmax"] / math.sqrt(stiff["kappa"])
+    s = step_scale(cfg)
     n = args.N
 
     def thermal_scale(r):
