@@ -6,7 +6,7 @@ import unittest
 
 import numpy as np
 
-import script_path  # noqa: F401  (puts scripts/ on sys.path)
+import scripts_support  # noqa: F401  (puts scripts/ on sys.path)
 import ensemble_compare as ec
 
 

@@ -7,9 +7,9 @@ import sys
 import tempfile
 import unittest
 
-import script_path
+import scripts_support
 
-SCRIPT = os.path.join(script_path.SCRIPTS, "eta_backtest.py")
+SCRIPT = os.path.join(scripts_support.SCRIPTS, "eta_backtest.py")
 
 
 class EtaBacktest(unittest.TestCase):

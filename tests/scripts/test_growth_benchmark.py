@@ -10,14 +10,14 @@ import sys
 import tempfile
 import unittest
 
-import script_path
+import scripts_support
 import growth_benchmark as gb
 
-SCRIPT = os.path.join(script_path.SCRIPTS, "growth_benchmark.py")
+SCRIPT = os.path.join(scripts_support.SCRIPTS, "growth_benchmark.py")
 
 
 def bench(out, *args):
-    return subprocess.run([sys.executable, SCRIPT, "--binary", script_path.BINARY, "--seed", "1", "--out", out, *args],
+    return subprocess.run([sys.executable, SCRIPT, "--binary", scripts_support.BINARY, "--seed", "1", "--out", out, *args],
                           capture_output=True, text=True)
 
 
@@ -77,7 +77,7 @@ class GrowthBenchmark(unittest.TestCase):
         self.assertEqual(cells[5], f"{steps:.3g}")
 
         # the growth's pieces, read back by growth_pieces.py
-        t = subprocess.run([sys.executable, os.path.join(script_path.SCRIPTS, "growth_pieces.py"), path],
+        t = subprocess.run([sys.executable, os.path.join(scripts_support.SCRIPTS, "growth_pieces.py"), path],
                            capture_output=True, text=True)
         self.assertEqual(t.returncode, 0, t.stderr)
         self.assertIn(f"Finished at N = 4: {meta['cpu_time_s']:.0f} s of CPU", t.stdout)
@@ -96,7 +96,7 @@ class GrowthBenchmark(unittest.TestCase):
 
     def test_session_log_drops_exactly_the_progress_lines(self):
         # dustagg grow's own progress lines (one every 0.01 s of wall time), not a copy of their format
-        p = subprocess.run([script_path.BINARY, "grow", "--N", "3", "--seed", "1", "--out",
+        p = subprocess.run([scripts_support.BINARY, "grow", "--N", "3", "--seed", "1", "--out",
                             os.path.join(self.dir.name, "g.txt"), "--progress-every", "0.01"],
                            capture_output=True, text=True)
         self.assertEqual(p.returncode, 0, p.stderr)

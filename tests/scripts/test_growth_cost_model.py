@@ -12,20 +12,11 @@ import unittest
 
 import numpy as np
 
-import script_path
+import scripts_support
 import growth_cost_model as gcm
 
-SCRIPT = os.path.join(script_path.SCRIPTS, "growth_cost_model.py")
+SCRIPT = os.path.join(scripts_support.SCRIPTS, "growth_cost_model.py")
 K_B = 1.380649e-16  # erg/K
-
-
-def grow(path, n, seed, *overrides):
-    cmd = [script_path.BINARY, "grow", "--N", str(n), "--seed", str(seed), "--out", path, "--quiet"]
-    for o in overrides:
-        cmd += ["--set", o]
-    subprocess.run(cmd, check=True)
-    with open(path + ".json") as f:
-        return json.load(f), np.loadtxt(path, ndmin=2)[:, 3]
 
 
 class GrowthCostModel(unittest.TestCase):
@@ -34,8 +25,8 @@ class GrowthCostModel(unittest.TestCase):
         cls.dir = tempfile.TemporaryDirectory()
         cls.lognormal = os.path.join(cls.dir.name, "lognormal.txt")
         cls.constant = os.path.join(cls.dir.name, "constant.txt")
-        cls.meta_l, cls.r_l = grow(cls.lognormal, 6, 3)
-        cls.meta_c, cls.r_c = grow(cls.constant, 6, 4, 'monomer.distribution="constant"')
+        cls.meta_l, cls.r_l = scripts_support.grow(cls.lognormal, 6, 3)
+        cls.meta_c, cls.r_c = scripts_support.grow(cls.constant, 6, 4, 'monomer.distribution="constant"')
 
     @classmethod
     def tearDownClass(cls):

@@ -8,9 +8,9 @@ import sys
 import tempfile
 import unittest
 
-import script_path
+import scripts_support
 
-SCRIPT = os.path.join(script_path.SCRIPTS, "growth_pieces.py")
+SCRIPT = os.path.join(scripts_support.SCRIPTS, "growth_pieces.py")
 
 
 def collision(k):
