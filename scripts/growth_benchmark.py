@@ -54,14 +54,20 @@ def largest_finished_below(out, n, seed):
     return os.path.join(out, f"N{max(below)}_seed{seed}.txt") if below else None
 
 
+def sidecar(path):
+    """The sidecar of the growth into path: its checkpoint's (path.partial.json) while it is under way, else
+    path.json; None if neither exists."""
+    return next((f for f in (path + ".partial.json", path + ".json") if os.path.exists(f)), None)
+
+
 def growth_state(path):
     """(projectiles used, CPU time so far) of the growth into path: its checkpoint, or the finished file."""
-    for f in (path + ".partial.json", path + ".json"):
-        if os.path.exists(f):
-            with open(f) as fh:
-                j = json.load(fh)
-            return j["projectiles_used"], j.get("cpu_time_s")
-    return None
+    f = sidecar(path)
+    if f is None:
+        return None
+    with open(f) as fh:
+        j = json.load(fh)
+    return j["projectiles_used"], j.get("cpu_time_s")
 
 
 def host_name():

@@ -28,6 +28,8 @@ import os
 import statistics
 import sys
 
+from growth_benchmark import sidecar
+
 
 def read_pieces(path):
     pieces = []
@@ -54,17 +56,19 @@ def main():
     ap.add_argument("--N", type=int, default=None, help="extrapolate to N spheres (default: the sidecar's N)")
     args = ap.parse_args()
 
-    if not os.path.exists(args.file + ".json") and os.path.exists(args.file + ".partial.json"):
-        args.file += ".partial"  # a growth still under way: its checkpoint
-    if not os.path.exists(args.file + ".json"):
+    base = args.file[: -len(".partial")] if args.file.endswith(".partial") else args.file
+    meta_path = args.file + ".json" if args.file.endswith(".partial") else sidecar(base)
+    if meta_path is None or not os.path.exists(meta_path):
         also = "" if args.file.endswith(".partial") else f" (nor a checkpoint {args.file}.partial.json)"
         sys.exit(f"growth_pieces: no sidecar {args.file}.json{also}")
-    with open(args.file + ".json") as f:
+    with open(meta_path) as f:
         meta = json.load(f)
     if meta.get("M", 1) != 1:
         sys.exit("growth_pieces: only monomer growths (M = 1) are supported")
-    base = args.file[: -len(".partial")] if args.file.endswith(".partial") else args.file
     pieces_path = args.pieces or base + ".pieces.tsv"
+    if not os.path.exists(pieces_path):
+        sys.exit(f"growth_pieces: no pieces file {pieces_path} (scripts/growth_benchmark.py writes it; --pieces "
+                 "names another)")
     pieces = read_pieces(pieces_path)
     records = {r["index"]: r for r in meta["collisions"]}
     n_now = meta["projectiles_used"]

@@ -86,6 +86,12 @@ class GrowthPieces(unittest.TestCase):
         r = subprocess.run([sys.executable, SCRIPT, self.base + "x"], capture_output=True, text=True)
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("no sidecar", r.stderr)
+        self.write([(1, 0.0, "start"), (6, 70.0, "run")])
+        os.remove(self.base + ".pieces.tsv")
+        r = self.run_script()
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn(f"no pieces file {self.base}.pieces.tsv", r.stderr)
+        self.assertNotIn("Traceback", r.stderr)
 
 
 if __name__ == "__main__":
