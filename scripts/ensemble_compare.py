@@ -149,6 +149,8 @@ def main():
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report from the runs there; grow nothing (a missing run is an error)")
     args = ap.parse_args()
+    if args.seeds < 2:
+        ap.error(f"--seeds {args.seeds}: at least 2 (a standard error needs two aggregates per variant)")
     os.makedirs(args.out, exist_ok=True)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(v, o, s) for s in seeds for v, o in (("A", args.a), ("B", args.b))]

@@ -1,12 +1,16 @@
 """The statistics of scripts/ensemble_compare.py (the validation studies' verdicts) against closed forms and
-exact enumerations."""
+exact enumerations, and the whole script on two tiny ensembles that must agree exactly."""
 import itertools
 import math
+import os
+import subprocess
+import sys
+import tempfile
 import unittest
 
 import numpy as np
 
-import scripts_support  # noqa: F401  (puts scripts/ on sys.path)
+import scripts_support
 import ensemble_compare as ec
 
 
@@ -94,3 +98,43 @@ class Compare(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class EnsembleCompareRun(unittest.TestCase):
+    """The whole script with the real dustagg on tiny ensembles."""
+
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def run_script(self, *args):
+        return subprocess.run([sys.executable, os.path.join(scripts_support.SCRIPTS, "ensemble_compare.py"),
+                               "--binary", scripts_support.BINARY, "--N", "3", "--jobs", "1", "--out", self.dir.name,
+                               *args], capture_output=True, text=True)
+
+    def test_two_variants_of_the_same_configuration_agree_exactly(self):
+        # A and B differ only in how they are written: the same aggregates, so every difference is zero
+        r = self.run_script("--seeds", "3", "--a", "growth.T=1000", "--b", "growth.T=1000.0")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.dir.name, "report.md")) as f:
+            report = f.read()
+        rows = [line.split("|")[1:-1] for line in report.splitlines() if line.startswith("| P_") or
+                line.startswith("| A |") or line.startswith("| S |") or line.startswith("| coordination |")]
+        self.assertEqual([c[0].strip() for c in rows], ec.METRICS)
+        for c in rows:
+            a_mean, b_mean = c[1].strip(), c[2].strip()
+            self.assertEqual(a_mean, b_mean)
+            self.assertEqual([x.strip() for x in c[3:5]], ["+0.00", "+0.00"])
+            self.assertEqual([x.strip() for x in c[7:9]], ["0.000", "1.000"])  # KS D and its p
+        # --report-only rewrites the same report from the runs, growing nothing
+        again = self.run_script("--seeds", "3", "--a", "growth.T=1000", "--b", "growth.T=1000.0", "--report-only")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        with open(os.path.join(self.dir.name, "report.md")) as f:
+            self.assertEqual(f.read(), report)
+
+    def test_one_seed_is_refused(self):
+        r = self.run_script("--seeds", "1")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--seeds 1: at least 2", r.stderr)
