@@ -120,8 +120,8 @@ class EnsembleCompareRun(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(self.dir.name, "report.md")) as f:
             report = f.read()
-        rows = [line.split("|")[1:-1] for line in report.splitlines() if line.startswith("| P_") or
-                line.startswith("| A |") or line.startswith("| S |") or line.startswith("| coordination |")]
+        cells = [line.split("|")[1:-1] for line in report.splitlines() if line.startswith("| ")]
+        rows = [c for c in cells if c[0].strip() in ec.METRICS]
         self.assertEqual([c[0].strip() for c in rows], ec.METRICS)
         for c in rows:
             a_mean, b_mean = c[1].strip(), c[2].strip()

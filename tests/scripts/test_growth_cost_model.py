@@ -16,7 +16,6 @@ import scripts_support
 import growth_cost_model as gcm
 
 SCRIPT = os.path.join(scripts_support.SCRIPTS, "growth_cost_model.py")
-K_B = 1.380649e-16  # erg/K
 
 
 class GrowthCostModel(unittest.TestCase):
@@ -51,7 +50,7 @@ class GrowthCostModel(unittest.TestCase):
         meta = json.loads(json.dumps(self.meta_c))
         cfg = meta["config"]
         mass = 4.0 / 3.0 * math.pi * cfg["material"]["density"] * self.r_c ** 3
-        a = np.sqrt(K_B * cfg["growth"]["T"] / mass)
+        a = np.sqrt(gcm.K_B * cfg["growth"]["T"] / mass)
         for c in meta["collisions"]:
             c["simulated_time_s"] = q * a[c["index"]] / max(c["speed_cm_s"], cfg["stiffness"]["v_floor"])
             c["steps"] = c["simulated_time_s"] / c["dt_s"]
