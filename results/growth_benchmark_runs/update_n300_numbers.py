@@ -61,6 +61,9 @@ for k in (1, 2):
     V[f'tsim{k}'] = row[8].strip()
     V[f'rate{k}'] = row[11].strip()
     m = re.search(r'At N = (\d+): (\d+) s of CPU.*?the (\d+) collisions to N = 300 need \d+ s \(([\d.]+) days\): ([\d.]+) days', t)
+    if m is None and 'Finished at N = ' in t:
+        sys.exit(f"update_n300_numbers: seed {k} has finished; the docs' text for a finished N = 300 growth is "
+                 "not written yet (this script knows growths in progress only)")
     V[f'n{k}'], V[f'cpu{k}'], V[f'left{k}_n'], V[f'left{k}_d'], V[f'tot{k}'] = m.groups()
     V.setdefault('tsims', []).extend(float(c[8]) for c in ROWS[k])
 n1, n2 = int(V['n1']), int(V['n2'])

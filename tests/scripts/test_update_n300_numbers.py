@@ -1,0 +1,110 @@
+"""results/growth_benchmark_runs/update_n300_numbers.py, on a copy of the repository's N = 300 data and docs.
+
+- The docs are its fixed point: run with the label of the cost model's last history row and the dates of the
+  latest host's row, it rewrites README.md, results/growth_benchmark.md and the cost model's N300.txt byte for byte.
+  So every number it carries agrees with the data, and every pattern it looks for still matches the text.
+- Without seed 1's last piece, the docs say where the growth then stood (its N, its CPU time), not where it stands.
+- A pattern that no longer matches stops it before any file is written.
+
+The copy is of the working tree. While a growth runs, its checkpoint can be a collision ahead of its pieces file;
+the docs are then not yet written for it, and the fixed-point test is skipped."""
+import os
+import difflib
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import scripts_support
+
+R = "results/growth_benchmark_runs"
+K = f"{R}/partial/kinetic"
+DATA = [*(f"{K}/N300_seed{k}.txt{ext}" for k in (1, 2) for ext in (".partial", ".partial.json", ".pieces.tsv")),
+        f"{R}/kinetic_N100/N100_seed3.txt", f"{R}/kinetic_N100/N100_seed3.txt.json"]
+DOCS = ["README.md", "results/growth_benchmark.md", f"{R}/cost_model/N300.txt"]
+SCRIPT = f"{R}/update_n300_numbers.py"
+
+
+def read(root, path):
+    with open(os.path.join(root, path)) as f:
+        return f.read()
+
+
+def arguments(doc):
+    """The label of the cost model's last history row and the sessions of the last row of "Hosts"."""
+    i = doc.index("| checkpoints (UTC) | seed 1 at N |")
+    label = doc[i:doc.index("\n\n", i)].splitlines()[-1].split("|")[1].strip()
+    i = doc.index("| host, as `/proc/cpuinfo` names it |")
+    sessions = doc[i:doc.index("\n\n", i)].splitlines()[-1].split("|")[2].strip()
+    return label, sessions
+
+
+class UpdateN300Numbers(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.root = self.dir.name
+        for path in DATA + DOCS + [SCRIPT]:
+            os.makedirs(os.path.dirname(os.path.join(self.root, path)) or self.root, exist_ok=True)
+            shutil.copy(os.path.join(scripts_support.SOURCE_DIR, path), os.path.join(self.root, path))
+        shutil.copytree(scripts_support.SCRIPTS, os.path.join(self.root, "scripts"),
+                        ignore=shutil.ignore_patterns("__pycache__"))
+        self.label, self.sessions = arguments(read(self.root, "results/growth_benchmark.md"))
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def update(self):
+        return subprocess.run([sys.executable, SCRIPT, self.label, self.sessions], cwd=self.root,
+                              capture_output=True, text=True)
+
+    def pieces(self, k):
+        return subprocess.run([sys.executable, "scripts/growth_pieces.py", f"{K}/N300_seed{k}.txt.partial"],
+                              cwd=self.root, capture_output=True, text=True, check=True).stdout
+
+    def test_the_docs_are_its_fixed_point(self):
+        for k in (1, 2):
+            if "past the last piece" in self.pieces(k):
+                self.skipTest(f"seed {k}'s checkpoint is past its pieces file (a growth is running)")
+        before = {p: read(self.root, p) for p in DOCS}
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        self.assertIn("by hand:", r.stdout)
+        for p in DOCS:
+            diff = "".join(difflib.unified_diff(before[p].splitlines(True), read(self.root, p).splitlines(True),
+                                                f"{p} (as committed)", f"{p} (as the script makes it)"))
+            self.assertEqual(diff, "", f"{p} differs from what the script makes of the data")
+
+    def test_the_numbers_follow_the_pieces(self):
+        path = os.path.join(self.root, f"{K}/N300_seed1.txt.pieces.tsv")
+        lines = [l for l in read(self.root, path).splitlines(keepends=True) if l.strip() and not l.startswith("#")]
+        n_before, cpu_before = int(lines[-2].split("\t")[0]), float(lines[-2].split("\t")[1])
+        with open(path, "w") as f:
+            f.writelines(lines[:-1])
+        self.assertIn(f"At N = {n_before}:", self.pieces(1))
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        readme = read(self.root, "README.md")
+        n2 = re.search(r"At N = (\d+):", self.pieces(2)).group(1)
+        self.assertIn(f"(extrapolated from growths to N = {n_before} and N = {n2} so far)", readme)
+        md = read(self.root, "results/growth_benchmark.md")
+        self.assertIn(f"| 300 | 2, in progress | seed 1: {cpu_before:.0f} s to N = {n_before},", md)
+
+    def test_a_pattern_that_no_longer_matches_stops_it_before_writing(self):
+        md = os.path.join(self.root, "results/growth_benchmark.md")
+        text = read(self.root, "results/growth_benchmark.md")
+        self.assertEqual(len(re.findall(r"## Summary \(\d{4}-\d\d-\d\d\)", text)), 1)
+        with open(md, "w") as f:
+            f.write(re.sub(r"## Summary \(\d{4}-\d\d-\d\d\)", "## Summary", text))
+        before = {p: read(self.root, p) for p in DOCS}
+        r = self.update()
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("AssertionError", r.stderr)
+        self.assertIn("Summary", r.stderr)
+        for p in DOCS:
+            self.assertEqual(read(self.root, p), before[p], f"{p} was written")
+
+
+if __name__ == "__main__":
+    unittest.main()
