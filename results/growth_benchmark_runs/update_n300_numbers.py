@@ -31,6 +31,7 @@ row's name up to " (" must occur in the pieces' notes). After the run,
 check `git diff`, and check the prose that the script prints as "by hand".
 """
 import json
+import os
 import re
 import subprocess
 import sys
@@ -40,12 +41,18 @@ R = 'results/growth_benchmark_runs'
 K = f'{R}/partial/kinetic'
 
 
+def growth(k):
+    """Seed k's N = 300 growth: its checkpoint while it runs, the finished file once it is done."""
+    path = f'{K}/N300_seed{k}.txt'
+    return path + '.partial' if os.path.exists(path + '.partial') else path
+
+
 def pieces(k):
-    return subprocess.run(['/usr/bin/python3', 'scripts/growth_pieces.py', f'{K}/N300_seed{k}.txt.partial'],
+    return subprocess.run(['/usr/bin/python3', 'scripts/growth_pieces.py', growth(k)],
                           capture_output=True, text=True, check=True).stdout.strip()
 
 
-F = [f'{K}/N300_seed1.txt.partial', f'{K}/N300_seed2.txt.partial', f'{R}/kinetic_N100/N100_seed3.txt']
+F = [growth(1), growth(2), f'{R}/kinetic_N100/N100_seed3.txt']
 eta = subprocess.run(['/usr/bin/python3', 'scripts/eta_backtest.py', *F, '--at', '10', '20', '30', '50', '80', '100'],
                      capture_output=True, text=True, check=True).stdout
 P = {k: pieces(k) for k in (1, 2)}

@@ -5,11 +5,13 @@
   So every number it carries agrees with the data, and every pattern it looks for still matches the text.
 - Without seed 1's last piece, the docs say where the growth then stood (its N, its CPU time), not where it stands.
 - A pattern that no longer matches stops it before any file is written.
+- A finished seed (its text is not written yet) stops it with a message that says so, before any file is written.
 
 The copy is of the working tree. While a growth runs, its checkpoint can be a collision ahead of its pieces file;
 the docs are then not yet written for it, and the fixed-point test is skipped."""
 import os
 import difflib
+import json
 import re
 import shutil
 import subprocess
@@ -60,7 +62,11 @@ class UpdateN300Numbers(unittest.TestCase):
                               capture_output=True, text=True)
 
     def pieces(self, k):
-        return subprocess.run([sys.executable, "scripts/growth_pieces.py", f"{K}/N300_seed{k}.txt.partial"],
+        """growth_pieces.py's report on seed k: of its checkpoint, or of the finished file."""
+        path = f"{K}/N300_seed{k}.txt"
+        if os.path.exists(os.path.join(self.root, path + ".partial")):
+            path += ".partial"
+        return subprocess.run([sys.executable, "scripts/growth_pieces.py", path],
                               cwd=self.root, capture_output=True, text=True, check=True).stdout
 
     def test_the_docs_are_its_fixed_point(self):
@@ -102,6 +108,28 @@ class UpdateN300Numbers(unittest.TestCase):
         self.assertNotEqual(r.returncode, 0)
         self.assertIn("AssertionError", r.stderr)
         self.assertIn("Summary", r.stderr)
+        for p in DOCS:
+            self.assertEqual(read(self.root, p), before[p], f"{p} was written")
+
+    def test_a_finished_seed_stops_it_before_writing(self):
+        # seed 1 made to look finished where its pieces end: the checkpoint renamed to the finished file, its
+        # sidecar complete with N = the last piece's N
+        base = os.path.join(self.root, f"{K}/N300_seed1.txt")
+        with open(base + ".partial.json") as f:
+            meta = json.load(f)
+        last = [l for l in read(self.root, f"{K}/N300_seed1.txt.pieces.tsv").splitlines()
+                if l.strip() and not l.startswith("#")][-1]
+        meta["N"], meta["projectiles_used"], meta["complete"] = int(last.split("\t")[0]), int(last.split("\t")[0]), True
+        meta["collisions"] = [c for c in meta["collisions"] if c["index"] < meta["N"]]
+        with open(base + ".json", "w") as f:
+            json.dump(meta, f)
+        os.rename(base + ".partial", base)
+        os.remove(base + ".partial.json")
+        self.assertIn("Finished at N = ", self.pieces(1))
+        before = {p: read(self.root, p) for p in DOCS}
+        r = self.update()
+        self.assertEqual(r.returncode, 1)
+        self.assertIn("seed 1 has finished", r.stderr)
         for p in DOCS:
             self.assertEqual(read(self.root, p), before[p], f"{p} was written")
 
