@@ -144,6 +144,9 @@ def main():
         header, rows = read(path)
         if header is None:
             continue
+        if not rows:
+            print(f"closure_summary: {path} has no collisions yet, skipped\n", file=sys.stderr)
+            continue
         runs = [h[len("t_last "):-len(" [s]")] for h in header if h.startswith("t_last ")]
         t_cols = [header.index(f"t_last {r} [s]") for r in runs]
         n_cols = [header.index(f"touching {r}") for r in runs]
