@@ -1,7 +1,8 @@
 """scripts/closure_summary.py: its sign test against closed forms and an enumeration of all sign patterns; its
 reader and the whole script on small synthetic bench/closure_study tables whose counts, sums and per-collision
 means +- standard errors are worked out by hand here; and its --pool table of d4 in results/validation/README.md,
-which must come out of the committed closure_study files line for line."""
+which must come out of the committed closure_study files line for line. A table with a header and no
+collision yet is skipped with a message (it used to raise an IndexError)."""
 import contextlib
 import glob
 import io
