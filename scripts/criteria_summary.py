@@ -44,6 +44,11 @@ def main():
     if not files:
         sys.exit(f"criteria_summary: no files {args.pattern} in {args.dirs}")
     data = [np.genfromtxt(f, delimiter=",", names=True, ndmin=1) for f in files]
+    # files from before the near-contact check have no near_gap column (near_gap 0); per file, and in one field
+    # order, so that old and new files concatenate
+    data = [d if "near_gap" in d.dtype.names else
+            np.lib.recfunctions.append_fields(d, "near_gap", np.zeros(len(d)), usemask=False) for d in data]
+    data = [np.lib.recfunctions.repack_fields(d[sorted(d.dtype.names)]) for d in data]
     # the file a row comes from: runs pooled from several growths (e.g. M = 1
     # and M = 5) share seed numbers, so a collision is (file, seed, collision)
     data = [np.lib.recfunctions.append_fields(d, "file", np.full(len(d), i), usemask=False)
@@ -51,8 +56,6 @@ def main():
     rows = np.concatenate(data)
     if args.seeds is not None:
         rows = rows[np.isin(rows["seed"].astype(int), sorted(args.seeds))]
-    if "near_gap" not in rows.dtype.names:  # files from before the near-contact check
-        rows = np.lib.recfunctions.append_fields(rows, "near_gap", np.zeros(len(rows)), usemask=False)
     crit = sorted({(float(e), float(w), float(g)) for e, w, g in
                    zip(rows["settle_energy"], rows["settle_window"], rows["near_gap"])},
                   key=lambda c: (c[2], -c[0], c[1]))
