@@ -23,7 +23,9 @@ import scripts_support
 
 R = "results/growth_benchmark_runs"
 K = f"{R}/partial/kinetic"
-DATA = [*(f"{K}/N300_seed{k}.txt{ext}" for k in (1, 2) for ext in (".partial", ".partial.json", ".pieces.tsv")),
+# each N = 300 seed as a checkpoint (.partial) or, once finished, as the grown file
+DATA = [*(f"{K}/N300_seed{k}.txt{ext}" for k in (1, 2) for ext in (".partial", ".partial.json", "", ".json",
+                                                                     ".pieces.tsv")),
         f"{R}/kinetic_N100/N100_seed3.txt", f"{R}/kinetic_N100/N100_seed3.txt.json"]
 DOCS = ["README.md", "results/growth_benchmark.md", f"{R}/cost_model/N300.txt"]
 SCRIPT = f"{R}/update_n300_numbers.py"
@@ -48,7 +50,9 @@ class UpdateN300Numbers(unittest.TestCase):
         self.dir = tempfile.TemporaryDirectory()
         self.root = self.dir.name
         for path in DATA + DOCS + [SCRIPT]:
-            os.makedirs(os.path.dirname(os.path.join(self.root, path)) or self.root, exist_ok=True)
+            if path in DATA and not os.path.exists(os.path.join(scripts_support.SOURCE_DIR, path)):
+                continue  # the other form of a growth
+            os.makedirs(os.path.dirname(os.path.join(self.root, path)), exist_ok=True)
             shutil.copy(os.path.join(scripts_support.SOURCE_DIR, path), os.path.join(self.root, path))
         shutil.copytree(scripts_support.SCRIPTS, os.path.join(self.root, "scripts"),
                         ignore=shutil.ignore_patterns("__pycache__"))
