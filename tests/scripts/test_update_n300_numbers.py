@@ -20,6 +20,7 @@ import tempfile
 import unittest
 
 import scripts_support
+from growth_pieces import read_pieces
 
 R = "results/growth_benchmark_runs"
 K = f"{R}/partial/kinetic"
@@ -89,7 +90,7 @@ class UpdateN300Numbers(unittest.TestCase):
     def test_the_numbers_follow_the_pieces(self):
         path = os.path.join(self.root, f"{K}/N300_seed1.txt.pieces.tsv")
         lines = [l for l in read(self.root, path).splitlines(keepends=True) if l.strip() and not l.startswith("#")]
-        n_before, cpu_before = int(lines[-2].split("\t")[0]), float(lines[-2].split("\t")[1])
+        n_before, cpu_before, _ = read_pieces(path)[-2]
         with open(path, "w") as f:
             f.writelines(lines[:-1])
         self.assertIn(f"At N = {n_before}:", self.pieces(1))
@@ -121,9 +122,8 @@ class UpdateN300Numbers(unittest.TestCase):
         base = os.path.join(self.root, f"{K}/N300_seed1.txt")
         with open(base + ".partial.json") as f:
             meta = json.load(f)
-        last = [l for l in read(self.root, f"{K}/N300_seed1.txt.pieces.tsv").splitlines()
-                if l.strip() and not l.startswith("#")][-1]
-        meta["N"], meta["projectiles_used"], meta["complete"] = int(last.split("\t")[0]), int(last.split("\t")[0]), True
+        last = read_pieces(os.path.join(self.root, f"{K}/N300_seed1.txt.pieces.tsv"))[-1][0]
+        meta["N"], meta["projectiles_used"], meta["complete"] = last, last, True
         meta["collisions"] = [c for c in meta["collisions"] if c["index"] < meta["N"]]
         with open(base + ".json", "w") as f:
             json.dump(meta, f)
