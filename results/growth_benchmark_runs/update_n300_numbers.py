@@ -24,6 +24,13 @@ It finds the old numbers by pattern, so it runs on the text as the last
 session left it. A pattern that no longer matches stops it (assert) before
 any doc is written.
 
+Seed 1 may be in progress or finished. Once finished (its checkpoint gone,
+its finished file in its place) the numbers are written in the finished
+form: the CPU time it took, "Finished at N = 300", the model against the
+measured time. The prose that a finish changes besides (the N = 300
+section's heading and commands on the checkpoint) is edited by hand, once.
+A finished seed 2 stops it: that text is not written yet.
+
 The Summary's last "(DATES, seed 1 from A to B, seed 2 from C to D)" clause
 gets the new dates and ends. A new host needs, written once by hand, its
 clause there (with its start Ns as both ends) and its row in "Hosts" (the
@@ -52,6 +59,10 @@ def pieces(k):
                           capture_output=True, text=True, check=True).stdout.strip()
 
 
+FIN = {k: not growth(k).endswith('.partial') for k in (1, 2)}
+if FIN[2]:
+    sys.exit("update_n300_numbers: seed 2 has finished; the docs' text for a finished seed 2 is not written yet "
+             "(this script knows seed 1 in progress or finished, and seed 2 in progress)")
 F = [growth(1), growth(2), f'{R}/kinetic_N100/N100_seed3.txt']
 eta = subprocess.run(['/usr/bin/python3', 'scripts/eta_backtest.py', *F, '--at', '10', '20', '30', '50', '80', '100'],
                      capture_output=True, text=True, check=True).stdout
@@ -67,16 +78,20 @@ for k in (1, 2):
     V[f'cap{k}'] = int(row[7])
     V[f'tsim{k}'] = row[8].strip()
     V[f'rate{k}'] = row[11].strip()
-    m = re.search(r'At N = (\d+): (\d+) s of CPU.*?the (\d+) collisions to N = 300 need \d+ s \(([\d.]+) days\): ([\d.]+) days', t)
-    if m is None and 'Finished at N = ' in t:
-        sys.exit(f"update_n300_numbers: seed {k} has finished; the docs' text for a finished N = 300 growth is "
-                 "not written yet (this script knows growths in progress only)")
-    V[f'n{k}'], V[f'cpu{k}'], V[f'left{k}_n'], V[f'left{k}_d'], V[f'tot{k}'] = m.groups()
+    if FIN[k]:
+        m = re.search(r'Finished at N = (\d+): (\d+) s of CPU \(([\d.]+) days\)', t)
+        assert m, f"seed {k}'s file is the finished one, but its pieces do not end at its N"
+        V[f'n{k}'], V[f'cpu{k}'], V[f'tot{k}'] = m.groups()
+    else:
+        m = re.search(r'At N = (\d+): (\d+) s of CPU.*?the (\d+) collisions to N = 300 need \d+ s \(([\d.]+) days\): '
+                      r'([\d.]+) days', t)
+        V[f'n{k}'], V[f'cpu{k}'], V[f'left{k}_n'], V[f'left{k}_d'], V[f'tot{k}'] = m.groups()
     V.setdefault('tsims', []).extend(float(c[8]) for c in ROWS[k])
 n1, n2 = int(V['n1']), int(V['n2'])
 cm = subprocess.run(['/usr/bin/python3', 'scripts/growth_cost_model.py', '--N', '300', *F],
                     capture_output=True, text=True, check=True).stdout
-cm = f"# scripts/growth_cost_model.py --N 300 {' '.join(F)} ({label} UTC: seed 1 at N = {n1}, seed 2 at N = {n2})\n" + cm
+cm = (f"# scripts/growth_cost_model.py --N 300 {' '.join(F)} ({label} UTC: seed 1 {'finished at' if FIN[1] else 'at'} "
+      f"N = {n1}, seed 2 at N = {n2})\n" + cm)
 # seed 2 with collision 137 (1722 s on the AVX2 host at 2.27e6/s) at 1.0e7/s
 d2 = json.load(open(f'{K}/N300_seed2.txt.partial.json'))
 spheres = sum(c['index'] + 1 for c in d2['collisions'] if c['index'] >= 100)
@@ -90,7 +105,7 @@ qv = float(re.search(r'past that ([\d.e+-]+) s', cm).group(1))
 V['q'] = f"{qv:.2e}".replace('e-04', 'e-4')
 rows = {}
 for l in cm.splitlines():
-    m = re.match(r'\S*N300_seed(\d)\.txt\.partial\s+\d+\s+\d+\s+\S+\s+([\d.]+)\s+(\d+)%\s+\d+\s+\(([\d.]+)\)', l)
+    m = re.match(r'\S*N300_seed(\d)\.txt(?:\.partial)?\s+\d+\s+\d+\s+\S+\s+([\d.]+)\s+(\d+)%\s+\d+\s+\(([\d.]+)\)', l)
     if m:
         rows[int(m.group(1))] = m.groups()[1:]
 V['ratio1'], V['pct1'], V['model1'] = rows[1]
@@ -122,8 +137,10 @@ assert last, 'no host clause in the Summary'
 c = last[-1]
 s = (s[:c.start()] + f'({sessions}, seed 1 from {c.group(2)} to {n1},{c.group(3)}seed 2 from {c.group(4)} to {n2})'
      + s[c.end():])
-sub(r'\| 300 \| 2, in progress \| seed 1: .*?\|.*?\|.*?\|',
-    f"| 300 | 2, in progress | seed 1: {V['cpu1']} s to N = {n1}, ~{V['tot1']} days extrapolated; seed 2: "
+seed1_cpu = (f"**{V['cpu1']} s = {V['tot1']} days** (finished)" if FIN[1] else
+             f"{V['cpu1']} s to N = {n1}, ~{V['tot1']} days extrapolated")
+sub(r'\| 300 \| 2, [^|]*\| seed 1: .*?\|.*?\|.*?\|',
+    f"| 300 | 2, {'seed 2 ' if FIN[1] else ''}in progress | seed 1: {seed1_cpu}; seed 2: "
     f"{V['cpu2']} s to N = {n2}, {V['tot2']} days extrapolated (model: {V['model1']} and {V['model2']} days) | "
     f"{V['st1']} (seed 1, collisions 100-{n1-1}), {V['st2']} (seed 2, 100-{n2-1}) | {V['cap1']} of {n1-100} (seed 1, "
     f"100-{n1-1}), {V['cap2']} of {n2-100} (seed 2) |")
@@ -131,33 +148,60 @@ sub(r'N = 300 for a random seed, 10-90% [\d.]+-[\d.]+ days;', f"N = 300 for a ra
 sub(r'and [\d.]+ days at\n  N = 300 for a random seed', f"and {float(V['rnd_d']):.1f} days at\n  N = 300 for a random seed")
 sub(r'\(collisions 100-\d+ of seed 1\n  here: [\d.e-]+ s of simulated time on average, \d+ of \d+ to the cap\)',
     f"(collisions 100-{n1-1} of seed 1\n  here: {V['tsim1']} s of simulated time on average, {V['cap1']} of {n1-100} to the cap)")
-sub(r'`scripts/growth_pieces.py`\), [\d.]+ s on average over seed 1\'s\n  collisions 100-\d+, which gives ~[\d.]+ days for its remaining \d+\n'
-    r'  collisions, ~[\d.]+ days for the whole growth if no smaller monomer comes\n'
-    r'  \(the model below, which allows for one: [\d.]+ days\)\. Seed 2\'s collisions\n'
+if FIN[1]:
+    seed1_rest = (f"; its whole growth took {V['tot1']} days of a core (the\n"
+                  f"  model below: {V['model1']} days for its radii)")
+else:
+    seed1_rest = (f", which gives ~{V['left1_d']} days for its remaining {V['left1_n']}\n"
+                  f"  collisions, ~{V['tot1']} days for the whole growth if no smaller monomer comes\n"
+                  f"  (the model below, which allows for one: {V['model1']} days)")
+sub(r'`scripts/growth_pieces.py`\), [\d.]+ s on average over seed 1\'s\n  collisions 100-\d+[,;] .*?\)\. Seed 2\'s collisions\n'
     r'  cost more, [\d.]+ s per sphere over 100-\d+ \([\d.]+ s with collision 137 at\n'
     r'  the fast hosts\' 1.0e7 particle-steps/s\), ~[\d.-]+ days for its whole\n  growth \(model: [\d.]+ days\)',
-    f"`scripts/growth_pieces.py`), {V['rate1']} s on average over seed 1's\n  collisions 100-{n1-1}, which gives ~{V['left1_d']} days for its remaining {V['left1_n']}\n"
-    f"  collisions, ~{V['tot1']} days for the whole growth if no smaller monomer comes\n"
-    f"  (the model below, which allows for one: {V['model1']} days). Seed 2's collisions\n"
+    f"`scripts/growth_pieces.py`), {V['rate1']} s on average over seed 1's\n  collisions 100-{n1-1}{seed1_rest}. Seed 2's collisions\n"
     f"  cost more, {V['rate2']} s per sphere over 100-{n2-1} ({V['rate2b']} s with collision 137 at\n"
     f"  the fast hosts' 1.0e7 particle-steps/s), {V['tot2']} days for its whole\n  growth (model: {V['model2']} days)")
 for k in (1, 2):
     i = s.index(f"Pieces of `N300_seed{k}.txt`")
-    j = s.index("\n", s.index("\nAt N = ", i) + 1)
+    j = s.index("\n", re.compile(r'\n(At|Finished at) N = ').search(s, i).start() + 1)
     s = s[:i] + P[k] + s[j:]
-sub(r'expects [\d.]+\n  days for this growth\.', f"expects {V['model1']}\n  days for this growth.")
+sub(r'- The (extrapolation assumes that no smaller monomer comes; the cost model\n  \("Cost from seed to seed", below\), '
+    r'which allows for one, expects [\d.]+\n  days for this growth\.|cost model \("Cost from seed to seed", below\) gives '
+    r'[\d.]+ days\n  for this growth\'s radii, [\d.]+ of the time it took\.)',
+    f"- The cost model (\"Cost from seed to seed\", below) gives {V['model1']} days\n  for this growth's radii, "
+    f"{float(V['ratio1']):.2f} of the time it took." if FIN[1] else
+    f"- The extrapolation assumes that no smaller monomer comes; the cost model\n  (\"Cost from seed to seed\", below), "
+    f"which allows for one, expects {V['model1']}\n  days for this growth.")
 sub(r'its cost per sphere in motion over 100-\d+ is\n  [\d.]+ s with collision 137',
     f"its cost per sphere in motion over 100-{n2-1} is\n  {V['rate2b']} s with collision 137")
 sub(r'The cost model expects [\d.]+ days\n  for this growth\.', f"The cost model expects {V['model2']} days\n  for this growth.")
-sub(r'\| 300 \| in progress \(2 seeds; extrapolated per sphere: .*?\n',
-    f"| 300 | in progress (2 seeds; extrapolated per sphere: ~{V['tot1']} and {V['tot2']} days) | {V['rnd_s']} s = "
-    f"{V['rnd_d']} days ({V['p10']}-{V['p90']} days) | {V['cv']} | seed 1: {V['pct1']}% (to N = {n1}), seed 2: {V['pct2']}% "
-    f"(to N = {n2}) | {float(V['ratio1']):.2f}, {float(V['ratio2']):.2f} (so far) |\n")
-sub(r'\*\*[\d.]+ days\*\* \(seed 1\)\n  and \*\*[\d.]+ days\*\* \(seed 2\) in all, more than the extrapolations per\n'
-    r'  sphere in motion \(~[\d.]+ and ~[\d.-]+ days\)',
-    f"**{V['model1']} days** (seed 1)\n  and **{V['model2']} days** (seed 2) in all, more than the extrapolations per\n"
-    f"  sphere in motion (~{V['tot1']} and {V['tot2']} days)")
-sub(r', [\d.e-]+ s now\) to N = 300\.', f", {V['q']} s now) to N = 300.")
+if FIN[1]:
+    measured = f"seed 1: {V['cpu1']} s = {V['tot1']} days; seed 2 in progress (extrapolated per sphere: {V['tot2']} days)"
+    ranks = f"seed 1: {V['pct1']}%, seed 2: {V['pct2']}% (to N = {n2})"
+    ratios = f"{float(V['ratio1']):.2f}, {float(V['ratio2']):.2f} (seed 2 so far)"
+else:
+    measured = f"in progress (2 seeds; extrapolated per sphere: ~{V['tot1']} and {V['tot2']} days)"
+    ranks = f"seed 1: {V['pct1']}% (to N = {n1}), seed 2: {V['pct2']}% (to N = {n2})"
+    ratios = f"{float(V['ratio1']):.2f}, {float(V['ratio2']):.2f} (so far)"
+sub(r'\| 300 \| (in progress \(2 seeds|seed 1: \d+ s = ).*?\n',
+    f"| 300 | {measured} | {V['rnd_s']} s = {V['rnd_d']} days ({V['p10']}-{V['p90']} days) | {V['cv']} | {ranks} | {ratios} |\n")
+# the model against the growths: in progress, or for seed 1 finished (its q(k) then cover seed 2's collisions to N = 300)
+than = lambda model, *extrapolated: 'more' if float(model) > max(map(float, extrapolated)) else (
+    'less' if float(model) < min(map(float, extrapolated)) else 'within')
+if FIN[1]:
+    sub(r'- (For the two growths in progress the model expects|Seed 1, finished, took).*?\n  \(Seed 2\'s CPU includes',
+        f"- Seed 1, finished, took **{V['tot1']} days**; the model gives **{V['model1']} days** for\n"
+        f"  its radii. For seed 2, in progress, it expects **{V['model2']} days** in all, "
+        f"{than(V['model2'], V['tot2lo'], V['tot2hi'])}\n"
+        f"  than the extrapolation per sphere in motion ({V['tot2']} days); for its\n"
+        f"  collisions past N = {n2} it takes q from seed 1's (the moving mean above).\n"
+        f"  (Seed 2's CPU includes")
+else:
+    sub(r'\*\*[\d.]+ days\*\* \(seed 1\)\n  and \*\*[\d.]+ days\*\* \(seed 2\) in all, more than the extrapolations per\n'
+        r'  sphere in motion \(~[\d.]+ and ~[\d.-]+ days\)',
+        f"**{V['model1']} days** (seed 1)\n  and **{V['model2']} days** (seed 2) in all, more than the extrapolations per\n"
+        f"  sphere in motion (~{V['tot1']} and {V['tot2']} days)")
+    sub(r', [\d.e-]+ s now\) to N = 300\.', f", {V['q']} s now) to N = 300.")
 row = f"| {label} | {n1} | {n2} | {V['model1']} | {V['model2']} | {V['rnd_d']} |\n"
 if row not in s:
     i = s.index("| checkpoints (UTC) | seed 1 at N |")
@@ -209,8 +253,8 @@ def rng(xs):
     return f"{f[0]}-{f[1]}"
 
 
-seed1_cap = rng([c for f, n, e, c in E if f == 'N300_seed1.txt.partial'])
-seed2_cap = rng([c for f, n, e, c in E if f == 'N300_seed2.txt.partial' and n < 98])
+seed1_cap = rng([c for f, n, e, c in E if f.startswith('N300_seed1.txt')])
+seed2_cap = rng([c for f, n, e, c in E if f.startswith('N300_seed2.txt') and n < 98])
 sub(r'is within [\d.]+-[\d.]+ of the time taken for seed 1 from N = 10 on, and for\nseed 2 at [\d.]+-[\d.]+ until its collision 98',
     f"is within {seed1_cap} of the time taken for seed 1 from N = 10 on, and for\nseed 2 at {seed2_cap} until its collision 98")
 
@@ -244,7 +288,9 @@ def sub_readme(pattern, repl):
     assert n == 1, pattern
 
 
-sub_readme(r'\(extrapolated from growths to N = \d+ and N = \d+ so far\)',
+sub_readme(r'\((extrapolated from growths to N = \d+ and N = \d+ so far|one growth took [\d.]+ days; the other,\s+'
+           r'extrapolated from N = \d+ so far, ~[\d.-]+ days)\)',
+           f"(one growth took {V['tot1']} days; the other,\n  extrapolated from N = {n2} so far, {V['tot2']} days)" if FIN[1] else
            f"(extrapolated from growths to N = {n1} and N = {n2} so far)")
 sub_readme(r'\([\d.]+ days on average for a random seed, 10-90% [\d.]+-[\d.]+ days;',
            f"({float(V['rnd_d']):.1f} days on average for a random seed, 10-90% {V['p10r']}-{V['p90r']} days;")

@@ -3,9 +3,10 @@
 - The docs are its fixed point: run with the label of the cost model's last history row and the dates of the
   latest host's row, it rewrites README.md, results/growth_benchmark.md and the cost model's N300.txt byte for byte.
   So every number it carries agrees with the data, and every pattern it looks for still matches the text.
-- Without seed 1's last piece, the docs say where the growth then stood (its N, its CPU time), not where it stands.
+- Without seed 2's last piece, the docs say where the growth then stood (its N, its CPU time), not where it stands.
 - A pattern that no longer matches stops it before any file is written.
-- A finished seed (its text is not written yet) stops it with a message that says so, before any file is written.
+- A finished seed 1 is written as finished (its CPU time, "Finished at N = .."), and that text is again its fixed point.
+- A finished seed 2 (its text is not written yet) stops it with a message that says so, before any file is written.
 
 The copy is of the working tree. While a growth runs, its checkpoint can be a collision ahead of its pieces file;
 the docs are then not yet written for it, and the fixed-point test is skipped."""
@@ -87,20 +88,34 @@ class UpdateN300Numbers(unittest.TestCase):
                                                 f"{p} (as committed)", f"{p} (as the script makes it)"))
             self.assertEqual(diff, "", f"{p} differs from what the script makes of the data")
 
+    def finish(self, k):
+        """Make seed k look finished where its pieces end: the checkpoint renamed to the finished file, its sidecar
+        complete with N = the last piece's N."""
+        base = os.path.join(self.root, f"{K}/N300_seed{k}.txt")
+        with open(base + ".partial.json") as f:
+            meta = json.load(f)
+        last = read_pieces(os.path.join(self.root, f"{K}/N300_seed{k}.txt.pieces.tsv"))[-1][0]
+        meta["N"], meta["projectiles_used"], meta["complete"] = last, last, True
+        meta["collisions"] = [c for c in meta["collisions"] if c["index"] < meta["N"]]
+        with open(base + ".json", "w") as f:
+            json.dump(meta, f)
+        os.rename(base + ".partial", base)
+        os.remove(base + ".partial.json")
+        self.assertIn("Finished at N = ", self.pieces(k))
+
     def test_the_numbers_follow_the_pieces(self):
-        path = os.path.join(self.root, f"{K}/N300_seed1.txt.pieces.tsv")
+        # seed 2's last piece dropped (seed 2 is in progress, whether seed 1 is or not)
+        path = os.path.join(self.root, f"{K}/N300_seed2.txt.pieces.tsv")
         lines = [l for l in read(self.root, path).splitlines(keepends=True) if l.strip() and not l.startswith("#")]
         n_before, cpu_before, _ = read_pieces(path)[-2]
         with open(path, "w") as f:
             f.writelines(lines[:-1])
-        self.assertIn(f"At N = {n_before}:", self.pieces(1))
+        self.assertIn(f"At N = {n_before}:", self.pieces(2))
         r = self.update()
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        readme = read(self.root, "README.md")
-        n2 = re.search(r"At N = (\d+):", self.pieces(2)).group(1)
-        self.assertIn(f"(extrapolated from growths to N = {n_before} and N = {n2} so far)", readme)
+        self.assertIn(f"N = {n_before} so far", read(self.root, "README.md"))
         md = read(self.root, "results/growth_benchmark.md")
-        self.assertIn(f"| 300 | 2, in progress | seed 1: {cpu_before:.0f} s to N = {n_before},", md)
+        self.assertIn(f"; seed 2: {cpu_before:.0f} s to N = {n_before},", md)
 
     def test_a_pattern_that_no_longer_matches_stops_it_before_writing(self):
         md = os.path.join(self.root, "results/growth_benchmark.md")
@@ -116,27 +131,36 @@ class UpdateN300Numbers(unittest.TestCase):
         for p in DOCS:
             self.assertEqual(read(self.root, p), before[p], f"{p} was written")
 
-    def test_a_finished_seed_stops_it_before_writing(self):
-        # seed 1 made to look finished where its pieces end: the checkpoint renamed to the finished file, its
-        # sidecar complete with N = the last piece's N
-        base = os.path.join(self.root, f"{K}/N300_seed1.txt")
-        with open(base + ".partial.json") as f:
-            meta = json.load(f)
-        last = read_pieces(os.path.join(self.root, f"{K}/N300_seed1.txt.pieces.tsv"))[-1][0]
-        meta["N"], meta["projectiles_used"], meta["complete"] = last, last, True
-        meta["collisions"] = [c for c in meta["collisions"] if c["index"] < meta["N"]]
-        with open(base + ".json", "w") as f:
-            json.dump(meta, f)
-        os.rename(base + ".partial", base)
-        os.remove(base + ".partial.json")
-        self.assertIn("Finished at N = ", self.pieces(1))
+    def test_a_finished_seed_1_is_written_as_finished(self):
+        if os.path.exists(os.path.join(self.root, f"{K}/N300_seed1.txt.partial")):
+            self.finish(1)
+        m = re.search(r"Finished at N = (\d+): (\d+) s of CPU \(([\d.]+) days\)", self.pieces(1))
+        n, cpu, days = m.groups()
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        readme, md = read(self.root, "README.md"), read(self.root, "results/growth_benchmark.md")
+        self.assertIn(f"(one growth took {days} days; the other,", readme)
+        self.assertIn(f"| 300 | 2, seed 2 in progress | seed 1: **{cpu} s = {days} days** (finished); seed 2: ", md)
+        self.assertIn(f"| 300 | seed 1: {cpu} s = {days} days; seed 2 in progress", md)
+        self.assertIn(f"- Seed 1, finished, took **{days} days**; the model gives", md)
+        seed1 = md[md.index("Pieces of `N300_seed1.txt`"):md.index("Pieces of `N300_seed2.txt`")]
+        self.assertIn(f"\nFinished at N = {n}: {cpu} s of CPU", seed1)
+        self.assertNotIn("\nAt N = ", seed1)
+        # and the finished form is its fixed point
+        before = {p: read(self.root, p) for p in DOCS}
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        for p in DOCS:
+            self.assertEqual(read(self.root, p), before[p], f"{p} changed on a second run")
+
+    def test_a_finished_seed_2_stops_it_before_writing(self):
+        self.finish(2)
         before = {p: read(self.root, p) for p in DOCS}
         r = self.update()
         self.assertEqual(r.returncode, 1)
-        self.assertIn("seed 1 has finished", r.stderr)
+        self.assertIn("seed 2 has finished", r.stderr)
         for p in DOCS:
             self.assertEqual(read(self.root, p), before[p], f"{p} was written")
-
 
 if __name__ == "__main__":
     unittest.main()
