@@ -12,7 +12,7 @@ over the collisions that followed, up to the last one in FILE (for a
 checkpoint, the estimates are cut to those collisions too). A ratio of 1 is
 right; below 1 the estimate runs low.
 
-    scripts/eta_backtest.py results/growth_benchmark_runs/partial/kinetic/N300_seed1.txt.partial
+    scripts/eta_backtest.py results/growth_benchmark_runs/kinetic_N100/N100_seed3.txt
 """
 import argparse
 import json

@@ -22,7 +22,7 @@ It is a model: what a collision's simulated time and impact speed add to the
 scatter from seed to seed is not in the percentiles.
 
     R=results/growth_benchmark_runs
-    scripts/growth_cost_model.py --N 300 $R/partial/kinetic/N300_seed*.txt.partial $R/kinetic_N100/N100_seed3.txt
+    scripts/growth_cost_model.py --N 300 $R/kinetic_N100/N100_seed*.txt   # the command of each file in $R/cost_model/ is its first line
 """
 import argparse
 import json

@@ -15,7 +15,7 @@ per sphere in motion of all pieces: collision k (1 = the first) moves k + 1
 spheres (monomer growth), so the collisions n ... N - 1 still to come cost
 rate * sum(k + 1).
 
-    scripts/growth_pieces.py results/growth_benchmark_runs/partial/kinetic/N300_seed1.txt.partial
+    scripts/growth_pieces.py results/growth_benchmark_runs/partial/kinetic/N300_seed1.txt
 
 The pieces file is FILE.pieces.tsv with FILE's ".partial" dropped (it outlives
 the checkpoint); --pieces names another. It exits 1 if the pieces and the

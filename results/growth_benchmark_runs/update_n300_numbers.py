@@ -27,9 +27,9 @@ any doc is written.
 Seed 1 may be in progress or finished. Once finished (its checkpoint gone,
 its finished file in its place) the numbers are written in the finished
 form: the CPU time it took, "Finished at N = 300", the model against the
-measured time. The prose that a finish changes besides (the N = 300
-section's heading and commands on the checkpoint) is edited by hand, once.
-A finished seed 2 stops it: that text is not written yet.
+measured time, and the N = 300 section's heading and account of the runs
+(when it finished: the end of its last piece). A finished seed 2 stops
+it: that text is not written yet.
 
 The Summary's last "(DATES, seed 1 from A to B, seed 2 from C to D)" clause
 gets the new dates and ends. A new host needs, written once by hand, its
@@ -42,6 +42,9 @@ import os
 import re
 import subprocess
 import sys
+
+sys.path.insert(0, 'scripts')
+from growth_pieces import read_pieces  # noqa: E402 (the scripts folder, from the repository root)
 
 label, sessions = sys.argv[1], sys.argv[2]
 R = 'results/growth_benchmark_runs'
@@ -276,6 +279,32 @@ cells[2], cells[3], cells[4] = f" {sessions} ", f" {'; '.join(spans)} ", f" {min
 rows_h[-1] = '|'.join(cells)
 s = s[:i] + '\n'.join(rows_h) + s[j:]
 sub(r'## Summary \(\d{4}-\d\d-\d\d\)', f"## Summary ({label.split()[0]})")
+
+# the prose that seed 1's finish changes: the N = 300 section's heading and its account of the runs (to when, from its
+# last piece), the ETA backtest's command, seed 1's work against what 30 minutes buy, the "what is reachable" clause
+work1 = sum(c['steps'] * (c['index'] + 1) for c in json.load(open(growth(1) + '.json'))['collisions'])
+if FIN[1]:
+    m = re.match(r'(\d{4}-\d\d-\d\d) \d\d:\d\d-(?:(\d{4}-\d\d-\d\d) )?(\d\d:\d\d) UTC', read_pieces(f'{K}/N300_seed1.txt.pieces.tsv')[-1][2])
+    assert m, "the last piece of seed 1 does not start with its time"
+    day, when = m.group(2) or m.group(1), f"{m.group(2) or m.group(1)} {m.group(3)}"
+sub(r'\*\*The defaults to N = 300, seed 1, (in progress|finished on [\d-]+):',
+    f"**The defaults to N = 300, seed 1, {f'finished on {day}' if FIN[1] else 'in progress'}:")
+sub(r'(goes|went) on from `N100_seed1.txt` there, and run again it (resumes|resumed) from its own\n'
+    r'checkpoint `N300_seed1.txt.partial`, one session at a time (since|from)\n2026-12-17 23:55 UTC '
+    r'(to [\d-]+ [\d:]+ UTC, when it reached N = \d+ \(aggregate\n`N300_seed1.txt`, sidecar `N300_seed1.txt.json`; |\()',
+    "went on from `N100_seed1.txt` there, and run again it resumed from its own\ncheckpoint `N300_seed1.txt.partial`, "
+    f"one session at a time from\n2026-12-17 23:55 UTC to {when} UTC, when it reached N = {n1} (aggregate\n"
+    "`N300_seed1.txt`, sidecar `N300_seed1.txt.json`; " if FIN[1] else
+    "goes on from `N100_seed1.txt` there, and run again it resumes from its own\ncheckpoint `N300_seed1.txt.partial`, "
+    "one session at a time since\n2026-12-17 23:55 UTC (")
+sub(r'scripts/eta_backtest.py \$R/partial/kinetic/N300_seed1\.txt(\.partial)? \$R/partial/kinetic/N300_seed2\.txt(\.partial)? ',
+    f"scripts/eta_backtest.py $R/{growth(1)[len(R) + 1:]} $R/{growth(2)[len(R) + 1:]} ")
+sub(r'~\d+x from seed 1\'s (collisions so far|growth), [\d.]+e12 particle-steps\)',
+    f"~{work1 / 1.6e10:.0f}x from seed 1's {'growth' if FIN[1] else 'collisions so far'}, {work1 / 1e12:.1f}e12 particle-steps)")
+sub(r"\(both laws, extrapolated;\nthe defaults' growth to N = 300 (is being measured, below|measured below: seed 1 finished, "
+    r"seed 2\nin progress)\)",
+    "(both laws, extrapolated;\nthe defaults' growth to N = 300 " +
+    ("measured below: seed 1 finished, seed 2\nin progress)" if FIN[1] else "is being measured, below)"))
 md_path, md = p, s
 p = 'README.md'
 r = open(p).read()

@@ -5,7 +5,8 @@
   So every number it carries agrees with the data, and every pattern it looks for still matches the text.
 - Without seed 2's last piece, the docs say where the growth then stood (its N, its CPU time), not where it stands.
 - A pattern that no longer matches stops it before any file is written.
-- A finished seed 1 is written as finished (its CPU time, "Finished at N = .."), and that text is again its fixed point.
+- A finished seed 1 is written as finished (its CPU time, "Finished at N = ..", the N = 300 section's account of the
+  runs), and that text is again its fixed point.
 - A finished seed 2 (its text is not written yet) stops it with a message that says so, before any file is written.
 
 The copy is of the working tree. While a growth runs, its checkpoint can be a collision ahead of its pieces file;
@@ -143,6 +144,9 @@ class UpdateN300Numbers(unittest.TestCase):
         self.assertIn(f"| 300 | 2, seed 2 in progress | seed 1: **{cpu} s = {days} days** (finished); seed 2: ", md)
         self.assertIn(f"| 300 | seed 1: {cpu} s = {days} days; seed 2 in progress", md)
         self.assertIn(f"- Seed 1, finished, took **{days} days**; the model gives", md)
+        self.assertIn("**The defaults to N = 300, seed 1, finished on ", md)
+        self.assertIn(f" UTC, when it reached N = {n} (aggregate\n`N300_seed1.txt`", md)
+        self.assertIn("scripts/eta_backtest.py $R/partial/kinetic/N300_seed1.txt $R/", md)
         seed1 = md[md.index("Pieces of `N300_seed1.txt`"):md.index("Pieces of `N300_seed2.txt`")]
         self.assertIn(f"\nFinished at N = {n}: {cpu} s of CPU", seed1)
         self.assertNotIn("\nAt N = ", seed1)
