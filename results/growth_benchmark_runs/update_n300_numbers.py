@@ -108,9 +108,11 @@ qv = float(re.search(r'past that ([\d.e+-]+) s', cm).group(1))
 V['q'] = f"{qv:.2e}".replace('e-04', 'e-4')
 rows = {}
 for l in cm.splitlines():
-    m = re.match(r'\S*N300_seed(\d)\.txt(?:\.partial)?\s+\d+\s+\d+\s+\S+\s+([\d.]+)\s+(\d+)%\s+\d+\s+\(([\d.]+)\)', l)
+    # a finished growth has no expected cost to N: the model's for its own radii is model/CPU times its CPU
+    m = re.match(r'\S*N300_seed(\d)\.txt(?:\.partial)?\s+\d+\s+(\d+)\s+\S+\s+([\d.]+)\s+(\d+)%(?:\s+\d+\s+\(([\d.]+)\))?', l)
     if m:
-        rows[int(m.group(1))] = m.groups()[1:]
+        k, cpu, ratio, pct, model = m.groups()
+        rows[int(k)] = ratio, pct, model or f"{float(ratio) * int(cpu) / 86400:.2f}"
 V['ratio1'], V['pct1'], V['model1'] = rows[1]
 V['ratio2'], V['pct2'], V['model2'] = rows[2]
 m = re.search(r'mean (\d+) s \(([\d.]+) days\), 10/50/90%: (\d+) / \d+ / (\d+) s', cm)
