@@ -113,9 +113,11 @@ def main():
               f"sphere in motion over collisions {n_start}-{n_end - 1}.")
         return 0
     left = rate * sum(k + 1 for k in range(n_end, target))
+    n_left = target - n_end
     print(f"\nAt N = {n_end}: {cpu_end:.0f} s of CPU ({cpu_end / 86400:.2f} days). At the {rate:.2f} s of CPU per "
-          f"sphere in motion of collisions {n_start}-{n_end - 1}, the {target - n_end} collisions to N = {target} "
-          f"need {left:.0f} s ({left / 86400:.2f} days): {(cpu_end + left) / 86400:.2f} days for the whole growth.")
+          f"sphere in motion of collisions {n_start}-{n_end - 1}, the {n_left} collision{'s' * (n_left != 1)} to "
+          f"N = {target} need{'s' * (n_left == 1)} {left:.0f} s ({left / 86400:.2f} days): {(cpu_end + left) / 86400:.2f} "
+          "days for the whole growth.")
     if n_now > n_end:
         print(f"(The sidecar is at N = {n_now}, past the last piece: add its line to {pieces_path}.)")
     return 0

@@ -86,7 +86,7 @@ for k in (1, 2):
         assert m, f"seed {k}'s file is the finished one, but its pieces do not end at its N"
         V[f'n{k}'], V[f'cpu{k}'], V[f'tot{k}'] = m.groups()
     else:
-        m = re.search(r'At N = (\d+): (\d+) s of CPU.*?the (\d+) collisions to N = 300 need \d+ s \(([\d.]+) days\): '
+        m = re.search(r'At N = (\d+): (\d+) s of CPU.*?the (\d+) collisions? to N = 300 needs? \d+ s \(([\d.]+) days\): '
                       r'([\d.]+) days', t)
         V[f'n{k}'], V[f'cpu{k}'], V[f'left{k}_n'], V[f'left{k}_d'], V[f'tot{k}'] = m.groups()
     V.setdefault('tsims', []).extend(float(c[8]) for c in ROWS[k])

@@ -61,6 +61,9 @@ class GrowthPieces(unittest.TestCase):
         r = self.run_script("--N", "9")
         self.assertEqual(r.returncode, 0, r.stderr)
         self.assertIn("the 3 collisions to N = 9 need 84 s", r.stdout)  # 3.5 * (7 + 8 + 9)
+        r = self.run_script("--N", "7")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("the 1 collision to N = 7 needs 24 s", r.stdout)  # 3.5 * 7
 
     def test_a_checkpoint_past_the_last_piece_is_pointed_out(self):
         self.write([(1, 0.0, "start"), (4, 30.0, "run a")])
