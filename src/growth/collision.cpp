@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 #include "growth/aim.hpp"
@@ -58,16 +60,28 @@ CollisionRecord stick(SphereStore& target, const Projectile& proj, double densit
   return rec;
 }
 
+CollisionPaused::CollisionPaused(CollisionSnapshot s)
+    : std::runtime_error("collision " + std::to_string(s.index) + " stopped after " + std::to_string(s.steps) +
+                         " steps of attempt " + std::to_string(s.attempt + 1)),
+      snapshot(std::move(s)) {}
+
 CollisionRecord collide(SphereStore& target, const Projectile& proj, const EngineConfig& engine,
                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
-                        const CollisionProgress& progress, bool weld) {
+                        const CollisionProgress& progress, bool weld, const CollisionPause& pause,
+                        const CollisionSnapshot* resume) {
   validate(settings);
+  if (resume && resume->index != index)
+    throw std::invalid_argument("collide: the snapshot is of collision " + std::to_string(resume->index) +
+                                ", not of collision " + std::to_string(index));
   const SphereStore before = target;
   const std::int32_t proj_body = weld && proj.size() > 1 ? next_body_id(before) : -1;
   CollisionRecord rec;
   rec.index = index;
+  if (resume) rec = resume->record;
   const double m_p = proj.mass(engine.density);
-  for (std::uint32_t attempt = 0;; ++attempt) {
+  bool first_check = true;  // of this call: never paused at (collision.hpp, CollisionPause)
+  for (std::uint32_t attempt = resume ? resume->attempt : 0;; ++attempt) {
+    const CollisionRecord rec_before = rec;  // the record at the start of this attempt (a snapshot's)
     target = before;
     Rng rng({seed, index, attempt});
     const double m_t = target.total_mass();
@@ -103,6 +117,13 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
     const std::uint64_t start_signature = e.contact_signature();
     SettleCriterion criterion({settings.settle_energy, settings.settle_window, settings.near_gap}, es.dt, max_steps,
                               start_signature);
+    if (resume && attempt == resume->attempt) {
+      ByteReader r(resume->state);
+      e.restore_state(r);
+      criterion.restore_state(r);
+      if (!r.at_end()) throw std::invalid_argument("collide: the snapshot's state is longer than this collision's");
+    }
+    bool paused = false;
     auto check = [&](const Engine& en) {
       CollisionCheck c;
       c.attempt = attempt;
@@ -117,9 +138,25 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
       c.energy_scale = scale;
       c.spheres = &en.spheres();
       if (progress) progress(c);
-      return !settings.fixed_duration && criterion.observe(c);
+      const bool settled = !settings.fixed_duration && criterion.observe(c);
+      const bool first = std::exchange(first_check, false);
+      if (!settled && !first && pause && pause(c)) paused = true;
+      return settled || paused;
     };
-    e.run(max_steps, settings.check_every, check);
+    e.run(max_steps - std::min(e.steps(), max_steps), settings.check_every, check);
+    if (paused) {
+      CollisionSnapshot snap;
+      snap.index = index;
+      snap.attempt = attempt;
+      snap.steps = e.steps();
+      snap.record = rec_before;
+      ByteWriter w;
+      e.save_state(w);
+      criterion.save_state(w);
+      snap.state = w.take();
+      target = before;  // leave the caller's aggregate as it was
+      throw CollisionPaused(std::move(snap));
+    }
     rec.simulated_time = e.time();
     rec.steps += e.steps();
     rec.dt = es.dt;

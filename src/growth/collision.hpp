@@ -39,6 +39,8 @@
 // (seed, k, attempt), so any collision can be replayed alone.
 #include <cstdint>
 #include <functional>
+#include <stdexcept>
+#include <string>
 
 #include "growth/projectile.hpp"
 #include "growth/settle_criterion.hpp"
@@ -79,11 +81,40 @@ struct CollisionRecord {
 // Called at every settle check (settle_criterion.hpp), in fixed mode too.
 using CollisionProgress = std::function<void(const CollisionCheck&)>;
 
+// A collision stopped at one of its settle checks (for a batch job's time
+// limit, cli/growth_run.hpp), with all it needs to go on: collide() given it
+// continues the collision exactly as if it had never stopped -- the same
+// steps, the same final state and record, bit for bit. The state is bytes of
+// this build on this machine (core/byte_stream.hpp).
+struct CollisionSnapshot {
+  std::uint32_t index = 0;    // collision number k
+  std::uint32_t attempt = 0;  // the attempt in progress
+  std::uint64_t steps = 0;    // of that attempt so far
+  CollisionRecord record;     // as it stood at the start of that attempt (the earlier attempts' misses, steps, retries)
+  std::string state;          // the engine's and the settle criterion's state
+};
+
+// Asked at every settle check of a collide() call except its first one,
+// unless the criterion has just settled: true stops the collision there and
+// collide() throws CollisionPaused. (Not asking at the first check makes
+// every call go on by at least one check, however often it is stopped.)
+using CollisionPause = std::function<bool(const CollisionCheck&)>;
+
+// Thrown by collide() when `pause` said stop; the target is left as it was before the collision.
+struct CollisionPaused : std::runtime_error {
+  explicit CollisionPaused(CollisionSnapshot s);
+  CollisionSnapshot snapshot;
+};
+
 // Appends the projectile to `target` (which ends re-centred) and returns the
 // record. Throws RuntimeFailure after max_retries failed attempts.
+// `resume`: a snapshot of this collision (index) of this target, projectile
+// and settings, to go on from instead of starting it (std::invalid_argument
+// if it is of another collision, or its state is not of this one's run).
 CollisionRecord collide(SphereStore& target, const Projectile& projectile, const EngineConfig& engine,
                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
-                        const CollisionProgress& progress = {}, bool weld = false);
+                        const CollisionProgress& progress = {}, bool weld = false, const CollisionPause& pause = {},
+                        const CollisionSnapshot* resume = nullptr);
 
 // Places a projectile for sequential sticking: it sticks where it first
 // touches, at rest. The record holds index, offset, R_t and misses. With

@@ -1,6 +1,8 @@
 #include "growth/grow.hpp"
 
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "core/error.hpp"
 
@@ -48,7 +50,8 @@ Projectile draw_projectile(const GrowthPlan& plan, std::uint32_t p) {
 }
 
 GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const CollisionSettings& collision,
-                 const GrowthCallbacks& callbacks, std::optional<GrowthState> resume) {
+                 const GrowthCallbacks& callbacks, std::optional<GrowthState> resume,
+                 const CollisionSnapshot* collision_in_progress) {
   validate(engine);
   validate(collision);
   validate(plan.radii);
@@ -74,13 +77,16 @@ GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const Colli
     st.projectiles_used = 1;
     if (callbacks.on_stage) callbacks.on_stage(st);
   }
+  if (collision_in_progress && (plan.mode == GrowthMode::sticking || st.projectiles_used >= plan.C))
+    throw std::invalid_argument("grow: a collision in progress, but no collision comes next");
   while (st.projectiles_used < plan.C) {
     const std::uint32_t p = st.projectiles_used;
     const Projectile proj = draw_projectile(plan, p);
     if (plan.mode == GrowthMode::sticking) {
       st.records.push_back(stick(st.aggregate, proj, engine.density, plan.seed, p, plan.weld));
     } else {
-      st.records.push_back(collide(st.aggregate, proj, engine, collision, plan.seed, p, callbacks.on_progress, plan.weld));
+      st.records.push_back(collide(st.aggregate, proj, engine, collision, plan.seed, p, callbacks.on_progress,
+                                   plan.weld, callbacks.pause, std::exchange(collision_in_progress, nullptr)));
     }
     st.projectiles_used = p + 1;
     if (callbacks.on_stage) callbacks.on_stage(st);

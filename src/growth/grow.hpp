@@ -47,14 +47,20 @@ struct GrowthCallbacks {
   // After each projectile has joined (and at the start, for the initial target).
   std::function<void(const GrowthState&)> on_stage;
   CollisionProgress on_progress;
+  // Asked at the settle checks of each collision (collision.hpp): true stops
+  // the growth there with CollisionPaused, whose snapshot continues it.
+  CollisionPause pause;
 };
 
 // The projectile number p (0 = initial target) of a plan.
 Projectile draw_projectile(const GrowthPlan& plan, std::uint32_t p);
 
-// Grows from scratch, or continues `resume` (a state produced by this plan).
+// Grows from scratch, or continues `resume` (a state produced by this plan)
+// and, if given, the collision in progress from that state (`collision_in_progress`,
+// of the collision that comes next: CollisionPaused's snapshot).
 GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const CollisionSettings& collision,
-                 const GrowthCallbacks& callbacks = {}, std::optional<GrowthState> resume = std::nullopt);
+                 const GrowthCallbacks& callbacks = {}, std::optional<GrowthState> resume = std::nullopt,
+                 const CollisionSnapshot* collision_in_progress = nullptr);
 
 const char* to_string(GrowthMode m);
 

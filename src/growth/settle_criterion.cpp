@@ -56,4 +56,24 @@ bool SettleCriterion::near_pair_closing(const SphereStore& s, std::uint64_t step
   return false;
 }
 
+void SettleCriterion::save_state(ByteWriter& w) const {
+  w.put(last_signature_);
+  w.put(calm_since_);
+  w.put(settled_);
+  w.put(near_taken_);
+  w.put(near_since_);
+  w.put(near_);
+  w.put(near_restarts_);
+}
+
+void SettleCriterion::restore_state(ByteReader& r) {
+  r.get(last_signature_);
+  r.get(calm_since_);
+  r.get(settled_);
+  r.get(near_taken_);
+  r.get(near_since_);
+  r.get(near_);
+  r.get(near_restarts_);
+}
+
 }  // namespace dustagg

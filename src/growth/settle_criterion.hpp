@@ -27,6 +27,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/byte_stream.hpp"
 #include "state/sphere_store.hpp"
 
 namespace dustagg {
@@ -69,6 +70,11 @@ class SettleCriterion {
   bool settled() const { return settled_; }
   // Near-contact windows that found a pair still closing (restarts).
   std::uint32_t near_restarts() const { return near_restarts_; }
+
+  // What it has seen so far, bit for bit, for a criterion made with the same
+  // parameters to go on from (collision.hpp, CollisionSnapshot).
+  void save_state(ByteWriter& w) const;
+  void restore_state(ByteReader& r);
 
  private:
   struct NearPair {

@@ -1,6 +1,7 @@
 #include "integrator/engine.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -79,6 +80,47 @@ bool Engine::far_due(const Source& src, bool rebuilt) {
 std::uint64_t Engine::list_builds() const {
   if (const auto* v = std::get_if<VerletList>(&source_)) return v->builds();
   return 0;
+}
+
+void Engine::save_state(ByteWriter& w) const {
+  w.put(static_cast<std::uint64_t>(s_.size()));
+  w.put(static_cast<std::uint64_t>(bodies_ ? bodies_->size() : 0));
+  w.put(cfg_.dt);
+  w.put(static_cast<std::uint64_t>(source_.index()));
+  dustagg::save_state(w, s_);
+  if (bodies_) rigid::save_state(w, *bodies_);
+  w.put(time_);
+  w.put(steps_);
+  w.put(far_refreshes_);
+  w.put(pos_at_far_);
+  w.put(last_);
+  std::visit([&](const auto& src) { src.save_state(w); }, source_);
+  pair_forces_.save_state(w);
+}
+
+void Engine::restore_state(ByteReader& r) {
+  const auto spheres = r.get<std::uint64_t>();
+  const auto bodies = r.get<std::uint64_t>();
+  const auto dt = r.get<double>();
+  const auto source = r.get<std::uint64_t>();
+  const std::uint64_t own_bodies = bodies_ ? bodies_->size() : 0;
+  if (spheres != s_.size() || bodies != own_bodies || std::memcmp(&dt, &cfg_.dt, sizeof dt) != 0 ||
+      source != source_.index())
+    throw std::invalid_argument("engine: the state is of another run (" + std::to_string(spheres) + " spheres, " +
+                                std::to_string(bodies) + " bodies, dt " + number_text(dt) + " s; this engine has " +
+                                std::to_string(s_.size()) + ", " + std::to_string(own_bodies) + ", " +
+                                number_text(cfg_.dt) + " s)");
+  dustagg::restore_state(r, s_);
+  if (bodies_) rigid::restore_state(r, *bodies_);
+  r.get(time_);
+  r.get(steps_);
+  r.get(far_refreshes_);
+  r.get(pos_at_far_);
+  r.get(last_);
+  std::visit([&](auto& src) { src.restore_state(r); }, source_);
+  pair_forces_.restore_state(r);
+  if (s_.size() != spheres || (bodies_ && bodies_->size() != bodies))
+    throw std::invalid_argument("engine: the state's arrays do not have the sizes it names");
 }
 
 Diagnostics Engine::diagnostics() const {

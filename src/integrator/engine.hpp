@@ -25,6 +25,7 @@
 #include <limits>
 #include <variant>
 
+#include "core/byte_stream.hpp"
 #include "diagnostics/energy.hpp"
 #include "interaction/pair_forces.hpp"
 #include "neighbour/all_pairs.hpp"
@@ -67,6 +68,17 @@ class Engine {
   // (or the bodies: then change them through the BodyStore and call
   // rigid::update_members first).
   void reset_after_edit();
+
+  // The whole state of the run, bit for bit: the spheres (and bodies), time
+  // and steps, the pair list, the far pairs' cached forces and the spring
+  // law's stretches. restore_state on an engine made with the same settings
+  // for the same sphere set (and as many bodies) goes on exactly as this one
+  // would have: a collision stopped for a batch job's time limit continues
+  // as if it had not stopped (growth/collision.hpp, CollisionSnapshot). It
+  // throws std::invalid_argument for a state of another sphere count, body
+  // count or time step (and std::runtime_error for truncated bytes).
+  void save_state(ByteWriter& w) const;
+  void restore_state(ByteReader& r);
 
   Diagnostics diagnostics() const;
   const SphereStore& spheres() const { return s_; }

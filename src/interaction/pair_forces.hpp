@@ -34,6 +34,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/byte_stream.hpp"
 #include "physics/contact_params.hpp"
 #include "physics/paper_contact.hpp"
 #include "physics/paper_contact_batch.hpp"
@@ -116,6 +117,17 @@ class PairForces {
   }
   // Spring law: forget every contact's stretch.
   void clear_history() { stretch_.clear(); }
+  // What the next call carries over from the last ones (the far pairs'
+  // forces at their last refresh, the spring law's stretches), bit for bit
+  // (integrator/engine.hpp, Engine::save_state); the rest is scratch.
+  void save_state(ByteWriter& w) const {
+    w.put(far_force_);
+    w.put(stretch_);
+  }
+  void restore_state(ByteReader& r) {
+    r.get(far_force_);
+    r.get(stretch_);
+  }
   // Spring law: the stretch of pair (i, j), i < j, after the last call (zero if not in contact).
   Vec3 stretch(std::uint32_t i, std::uint32_t j) const {
     for (const Stretch& x : stretch_)

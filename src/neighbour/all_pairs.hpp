@@ -15,6 +15,7 @@
 #include <span>
 #include <vector>
 
+#include "core/byte_stream.hpp"
 #include "state/sphere_store.hpp"
 
 namespace dustagg {
@@ -30,6 +31,10 @@ class AllPairs {
     return false;
   }
   void invalidate() { valid_ = false; }
+  // Nothing to keep: the rows follow from the sphere set alone, and are built
+  // again, the same, at the next update() (integrator/engine.hpp, Engine::save_state).
+  void save_state(ByteWriter&) const {}
+  void restore_state(ByteReader&) { valid_ = false; }
   std::span<const std::uint32_t> row(std::uint32_t i) const {
     if (explicit_) return {partner_.data() + start_[i], start_[i + 1] - start_[i]};
     return {iota_.data() + i + 1, iota_.size() - i - 1};

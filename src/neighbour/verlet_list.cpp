@@ -103,4 +103,26 @@ void VerletList::build(const SphereStore& s) {
   }
 }
 
+void VerletList::save_state(ByteWriter& w) const {
+  w.put(valid_);
+  w.put(builds_);
+  w.put(static_cast<std::uint64_t>(longest_));
+  w.put(start_);
+  w.put(partner_);
+  w.put(far_start_);
+  w.put(far_partner_);
+  w.put(pos_at_build_);
+}
+
+void VerletList::restore_state(ByteReader& r) {
+  r.get(valid_);
+  r.get(builds_);
+  longest_ = static_cast<std::size_t>(r.get<std::uint64_t>());
+  r.get(start_);
+  r.get(partner_);
+  r.get(far_start_);
+  r.get(far_partner_);
+  r.get(pos_at_build_);
+}
+
 }  // namespace dustagg

@@ -16,6 +16,7 @@
 #include <span>
 #include <vector>
 
+#include "core/byte_stream.hpp"
 #include "state/sphere_store.hpp"
 
 namespace dustagg {
@@ -29,6 +30,10 @@ class VerletList {
   bool update(const SphereStore& s);
   void invalidate() { valid_ = false; }
   void build(const SphereStore& s);
+  // The list as it stands (rows, build positions, counters), bit for bit
+  // (integrator/engine.hpp, Engine::save_state).
+  void save_state(ByteWriter& w) const;
+  void restore_state(ByteReader& r);
 
   template <class F>
   void for_each_pair(const SphereStore&, F&& f) const {

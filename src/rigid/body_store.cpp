@@ -116,4 +116,32 @@ void update_member_velocities(const BodyStore& b, SphereStore& s) {
   }
 }
 
+void save_state(ByteWriter& w, const BodyStore& b) {
+  w.put(b.mass);
+  w.put(b.moments);
+  w.put(b.q);
+  w.put(b.pos);
+  w.put(b.vel);
+  w.put(b.omega_b);
+  w.put(b.force);
+  w.put(b.torque);
+  w.put(b.member_begin);
+  w.put(b.member);
+  w.put(b.offset_b);
+}
+
+void restore_state(ByteReader& r, BodyStore& b) {
+  r.get(b.mass);
+  r.get(b.moments);
+  r.get(b.q);
+  r.get(b.pos);
+  r.get(b.vel);
+  r.get(b.omega_b);
+  r.get(b.force);
+  r.get(b.torque);
+  r.get(b.member_begin);
+  r.get(b.member);
+  r.get(b.offset_b);
+}
+
 }  // namespace dustagg::rigid

@@ -20,6 +20,7 @@
 #include <span>
 #include <vector>
 
+#include "core/byte_stream.hpp"
 #include "core/quaternion.hpp"
 #include "core/vec3.hpp"
 #include "rigid/body_template.hpp"
@@ -70,6 +71,10 @@ struct BodyStore {
 
   void clear();
 };
+
+// Every array, bit for bit (integrator/engine.hpp, Engine::save_state).
+void save_state(ByteWriter& w, const BodyStore& b);
+void restore_state(ByteReader& r, BodyStore& b);
 
 // Member spheres from their bodies (SPEC section 4):
 //   x_i = x_j + r_ij,  r_ij = rotate(q_j, offset_b,i)

@@ -75,4 +75,30 @@ void SphereStore::translate(const Vec3& shift) {
   for (auto& x : pos_prev) x -= shift;
 }
 
+void save_state(ByteWriter& w, const SphereStore& s) {
+  w.put(s.pos);
+  w.put(s.pos_prev);
+  w.put(s.vel);
+  w.put(s.omega);
+  w.put(s.force);
+  w.put(s.torque);
+  w.put(s.radius);
+  w.put(s.mass);
+  w.put(s.inertia);
+  w.put(s.body);
+}
+
+void restore_state(ByteReader& r, SphereStore& s) {
+  r.get(s.pos);
+  r.get(s.pos_prev);
+  r.get(s.vel);
+  r.get(s.omega);
+  r.get(s.force);
+  r.get(s.torque);
+  r.get(s.radius);
+  r.get(s.mass);
+  r.get(s.inertia);
+  r.get(s.body);
+}
+
 }  // namespace dustagg

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "core/byte_stream.hpp"
 #include "core/vec3.hpp"
 
 namespace dustagg {
@@ -41,6 +42,10 @@ struct SphereStore {
   // Shifts all positions (and the spring history) by -c.
   void translate(const Vec3& shift);
 };
+
+// Every array, bit for bit (integrator/engine.hpp, Engine::save_state).
+void save_state(ByteWriter& w, const SphereStore& s);
+void restore_state(ByteReader& r, SphereStore& s);
 
 // Mass of a solid sphere [g].
 double sphere_mass(double radius, double density);

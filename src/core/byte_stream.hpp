@@ -1,0 +1,74 @@
+#pragma once
+// Raw bytes of plain values and vectors of them, for the state of a collision
+// in progress (growth/collision.hpp, CollisionSnapshot): doubles are kept bit
+// for bit, so that a collision continued from them equals the uninterrupted
+// one. The bytes are those of this build on this machine (no byte order or
+// format conversion); ByteReader throws std::runtime_error when they run out.
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+namespace dustagg {
+
+class ByteWriter {
+ public:
+  template <class T>
+  void put(const T& x) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    bytes_.append(reinterpret_cast<const char*>(&x), sizeof x);
+  }
+  template <class T>
+  void put(const std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    put(static_cast<std::uint64_t>(v.size()));
+    bytes_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  }
+  const std::string& bytes() const { return bytes_; }
+  std::string take() { return std::move(bytes_); }
+
+ private:
+  std::string bytes_;
+};
+
+class ByteReader {
+ public:
+  explicit ByteReader(std::string_view bytes) : bytes_(bytes) {}
+  template <class T>
+  void get(T& x) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::memcpy(&x, take(sizeof x), sizeof x);
+  }
+  template <class T>
+  void get(std::vector<T>& v) {
+    static_assert(std::is_trivially_copyable_v<T>);
+    std::uint64_t n = 0;
+    get(n);
+    if (n > (bytes_.size() - pos_) / sizeof(T)) throw std::runtime_error("state: truncated (a vector is longer than the bytes left)");
+    v.resize(n);
+    if (n) std::memcpy(v.data(), take(n * sizeof(T)), n * sizeof(T));
+  }
+  template <class T>
+  T get() {
+    T x{};
+    get(x);
+    return x;
+  }
+  bool at_end() const { return pos_ == bytes_.size(); }
+
+ private:
+  const char* take(std::size_t n) {
+    if (n > bytes_.size() - pos_) throw std::runtime_error("state: truncated");
+    const char* p = bytes_.data() + pos_;
+    pos_ += n;
+    return p;
+  }
+  std::string_view bytes_;
+  std::size_t pos_ = 0;
+};
+
+}  // namespace dustagg

@@ -1,0 +1,226 @@
+// A collision stopped at a settle check and continued from its snapshot
+// (growth/collision.hpp, CollisionSnapshot; cli/growth_run.hpp uses it for
+// batch jobs' time limits) is the collision that never stopped, bit for bit:
+// the same checks, the same final aggregate, the same record -- also when it
+// is stopped at every check it allows, in a retried attempt, with the spring
+// sliding law (stretches per contact) and with welded fragments (rigid bodies).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "core/error.hpp"
+#include "growth/collision.hpp"
+#include "growth/grow.hpp"
+#include "growth_test_support.hpp"
+
+namespace dustagg {
+namespace {
+
+using growth_test::make_library;
+using growth_test::records_identical;
+using growth_test::stores_identical;
+
+// What a check saw, bit for bit.
+struct Seen {
+  std::uint32_t attempt;
+  std::uint64_t steps;
+  std::uint64_t signature;
+  double internal_energy;
+  bool operator==(const Seen& o) const {
+    return attempt == o.attempt && steps == o.steps && signature == o.signature &&
+           std::memcmp(&internal_energy, &o.internal_energy, sizeof(double)) == 0;
+  }
+};
+
+struct Outcome {
+  SphereStore target;
+  std::optional<CollisionRecord> record;  // none: the collision failed
+  std::string failure;
+  std::vector<Seen> seen;
+  int stops = 0;
+};
+
+// Runs one collision to its end, stopping it whenever stop_at(check number)
+// says so and going on from the snapshot (a fresh call each time, as a resumed job makes).
+template <class StopAt>
+Outcome collide_stopping(const SphereStore& start, const Projectile& proj, const EngineConfig& engine,
+                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index, bool weld,
+                         StopAt stop_at) {
+  Outcome out;
+  out.target = start;
+  std::optional<CollisionSnapshot> snap;
+  std::uint64_t checks = 0;
+  const CollisionProgress progress = [&](const CollisionCheck& c) {
+    out.seen.push_back({c.attempt, c.steps, c.signature, c.internal_energy});
+  };
+  const CollisionPause pause = [&](const CollisionCheck&) { return stop_at(checks++); };
+  for (;;) {
+    try {
+      out.record = collide(out.target, proj, engine, settings, seed, index, progress, weld, pause, snap ? &*snap : nullptr);
+      return out;
+    } catch (const CollisionPaused& p) {
+      EXPECT_TRUE(stores_identical(out.target, start)) << "a stopped collision changed the target";
+      EXPECT_EQ(p.snapshot.index, index);
+      snap = p.snapshot;
+      ++out.stops;
+    } catch (const RuntimeFailure& f) {
+      out.failure = f.what();
+      return out;
+    }
+  }
+}
+
+template <class StopAt>
+void expect_same_as_unbroken(const SphereStore& start, const Projectile& proj, const EngineConfig& engine,
+                             const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index, bool weld,
+                             StopAt stop_at, int min_stops) {
+  const Outcome unbroken =
+      collide_stopping(start, proj, engine, settings, seed, index, weld, [](std::uint64_t) { return false; });
+  const Outcome broken = collide_stopping(start, proj, engine, settings, seed, index, weld, stop_at);
+  EXPECT_EQ(unbroken.stops, 0);
+  EXPECT_GE(broken.stops, min_stops) << "the collision was not stopped often enough to test anything";
+  EXPECT_TRUE(broken.seen == unbroken.seen) << "the checks differ (" << broken.seen.size() << " vs "
+                                            << unbroken.seen.size() << ")";
+  EXPECT_TRUE(stores_identical(broken.target, unbroken.target));
+  ASSERT_EQ(broken.record.has_value(), unbroken.record.has_value()) << broken.failure << " / " << unbroken.failure;
+  if (unbroken.record) EXPECT_TRUE(records_identical({*broken.record}, {*unbroken.record}));
+  EXPECT_EQ(broken.failure, unbroken.failure);
+}
+
+// A 6-monomer aggregate grown by collisions, and the plan's next projectile.
+struct Next {
+  GrowthPlan plan;
+  GrowthState state;
+  Projectile projectile;
+};
+Next next_collision(std::uint32_t n, std::uint64_t seed, const EngineConfig& engine) {
+  Next x;
+  x.plan = make_plan(n + 1, 1, std::nullopt);
+  x.plan.seed = seed;
+  GrowthPlan to_n = make_plan(n, 1, std::nullopt);
+  to_n.seed = seed;
+  x.state = grow(to_n, engine, CollisionSettings{});
+  x.projectile = draw_projectile(x.plan, n);
+  return x;
+}
+
+class CollisionSnapshotLaw : public testing::TestWithParam<SlidingLaw> {};
+
+// Stopped at every check it allows (every second one: each call goes on by one check first).
+TEST_P(CollisionSnapshotLaw, StoppedAtEveryCheckItIsTheUnbrokenCollision) {
+  EngineConfig engine;
+  engine.contact.sliding_law = GetParam();
+  const Next x = next_collision(6, 31, engine);
+  expect_same_as_unbroken(x.state.aggregate, x.projectile, engine, CollisionSettings{}, x.plan.seed, 6, false,
+                          [](std::uint64_t) { return true; }, 50);
+}
+
+INSTANTIATE_TEST_SUITE_P(Laws, CollisionSnapshotLaw, testing::Values(SlidingLaw::kinetic, SlidingLaw::spring),
+                         [](const auto& info) { return info.param == SlidingLaw::kinetic ? "kinetic" : "spring"; });
+
+// Without cohesion two monomers bounce: every attempt fails, and the
+// collision ends in the same clear error, having seen the same checks in each
+// attempt, however it was stopped (here every 7th check, in all three attempts).
+TEST(CollisionSnapshot, StoppedInRetriedAttemptsItFailsTheSameWay) {
+  SphereStore one;
+  one.add({}, 1e-5, 2.25, {1, -2, 3}, {4, 5, -6});
+  EngineConfig engine;
+  engine.contact.cohesion = false;
+  CollisionSettings settings;
+  settings.fixed_duration = true;
+  settings.max_time = 1e-5;
+  settings.max_retries = 2;
+  MonomerRadii radii;
+  radii.kind = MonomerRadii::Kind::constant;
+  radii.r0 = 1e-5;
+  Rng rng({1});
+  const Projectile proj = monomer_projectile(radii, rng);
+  const Outcome broken = collide_stopping(one, proj, engine, settings, 5, 1, false,
+                                          [](std::uint64_t k) { return k % 7 == 3; });
+  EXPECT_NE(broken.failure.find("3 attempts"), std::string::npos) << broken.failure;
+  bool stopped_late = false;  // stops in the last attempt too
+  for (const Seen& s : broken.seen) stopped_late = stopped_late || s.attempt == 2;
+  EXPECT_TRUE(stopped_late);
+  expect_same_as_unbroken(one, proj, engine, settings, 5, 1, false, [](std::uint64_t k) { return k % 7 == 3; }, 6);
+}
+
+// A whole growth stopped now and then inside its collisions and resumed from
+// the stage before with the snapshot, as `dustagg grow --resume` does after a
+// time limit: the same aggregate and records as the growth that never stopped.
+void expect_growth_survives_stops(const GrowthPlan& plan, int min_stops) {
+  const GrowthState unbroken = grow(plan, EngineConfig{}, CollisionSettings{});
+  GrowthState stage;
+  std::optional<GrowthState> resume;
+  std::optional<CollisionSnapshot> snap;
+  std::uint64_t checks = 0;
+  int stops = 0;
+  GrowthCallbacks cb;
+  cb.on_stage = [&](const GrowthState& st) { stage = st; };
+  cb.pause = [&](const CollisionCheck&) { return ++checks % 97 == 0; };
+  for (;;) {
+    try {
+      const GrowthState done = grow(plan, EngineConfig{}, CollisionSettings{}, cb, resume, snap ? &*snap : nullptr);
+      EXPECT_TRUE(stores_identical(done.aggregate, unbroken.aggregate));
+      EXPECT_TRUE(records_identical(done.records, unbroken.records));
+      break;
+    } catch (const CollisionPaused& p) {
+      ASSERT_EQ(p.snapshot.index, stage.projectiles_used) << "the snapshot is not of the collision after the stage";
+      resume = stage;
+      snap = p.snapshot;
+      ++stops;
+    }
+  }
+  EXPECT_GE(stops, min_stops);
+}
+
+TEST(CollisionSnapshot, AGrowthByMonomersStoppedInsideItsCollisionsIsTheUnbrokenGrowth) {
+  GrowthPlan plan = make_plan(8, 1, std::nullopt);
+  plan.seed = 12;
+  expect_growth_survives_stops(plan, 10);
+}
+
+TEST(CollisionSnapshot, AGrowthByWeldedFragmentsStoppedInsideItsCollisionsIsTheUnbrokenGrowth) {
+  const FragmentLibrary lib = make_library(2, 4, 1000, GrowthMode::collisions);
+  GrowthPlan plan = make_plan(12, 4, std::nullopt);
+  plan.seed = 3;
+  plan.library = &lib;
+  plan.weld = true;
+  expect_growth_survives_stops(plan, 5);
+}
+
+TEST(CollisionSnapshot, ASnapshotOfAnotherCollisionIsRefused) {
+  const Next x = next_collision(4, 9, EngineConfig{});
+  std::optional<CollisionSnapshot> snap;
+  SphereStore target = x.state.aggregate;
+  std::uint64_t checks = 0;
+  try {
+    collide(target, x.projectile, EngineConfig{}, CollisionSettings{}, x.plan.seed, 4, {}, false,
+            [&](const CollisionCheck&) { return ++checks == 5; });
+  } catch (const CollisionPaused& p) {
+    snap = p.snapshot;
+  }
+  ASSERT_TRUE(snap);
+  EXPECT_THROW(collide(target, x.projectile, EngineConfig{}, CollisionSettings{}, x.plan.seed, 5, {}, false, {}, &*snap),
+               std::invalid_argument);
+  SphereStore smaller = target;
+  smaller.pos.pop_back();
+  smaller.pos_prev.pop_back();
+  smaller.vel.pop_back();
+  smaller.omega.pop_back();
+  smaller.force.pop_back();
+  smaller.torque.pop_back();
+  smaller.radius.pop_back();
+  smaller.mass.pop_back();
+  smaller.inertia.pop_back();
+  smaller.body.pop_back();
+  EXPECT_THROW(collide(smaller, x.projectile, EngineConfig{}, CollisionSettings{}, x.plan.seed, 4, {}, false, {}, &*snap),
+               std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace dustagg
