@@ -147,6 +147,11 @@ def main():
     ap.add_argument("--stop-before", type=float, metavar="SECONDS",
                     help="pass to dustagg grow: stop before a collision that, run to the cap, would end past SECONDS "
                          "of wall time (the same exit)")
+    ap.add_argument("--stop-at", type=float, metavar="SECONDS",
+                    help="pass to dustagg grow: stop at SECONDS of wall time, inside a collision, keeping it "
+                         "(FILE.partial.collision; the same exit); the next run goes on from that step. A piece "
+                         "that ends inside a collision is counted with the next one (FILE.pieces.tsv holds stops "
+                         "that got N further)")
     ap.add_argument("--piece-note", default="", help="added to this run's line in FILE.pieces.tsv (e.g. the build)")
     ap.add_argument("--session-log", metavar="LOG",
                     help="append this run's header and dustagg grow's stderr (less the in-progress lines) to LOG")
@@ -175,6 +180,8 @@ def main():
                 cmd += ["--stop-after", repr(args.stop_after)]
             if args.stop_before is not None:
                 cmd += ["--stop-before", repr(args.stop_before)]
+            if args.stop_at is not None:
+                cmd += ["--stop-at", repr(args.stop_at)]
             start = growth_state(path) or (growth_state(smaller) if smaller else None) or (1, 0.0)
             started = datetime.datetime.now(datetime.timezone.utc)
             try:
@@ -184,8 +191,8 @@ def main():
                 record_piece(path, start, end, what)
                 if args.session_log:
                     record_session_log(args.session_log, start, end, what, lines)
-            if rc == 3:  # stopped by --stop-after or --stop-before, checkpoint kept
-                print(f"growth_benchmark: N = {n} stopped (--stop-after or --stop-before); run the same command "
+            if rc == 3:  # stopped by --stop-after, --stop-before, --stop-at or a signal, checkpoint kept
+                print(f"growth_benchmark: N = {n} stopped (a time limit or a signal); run the same command "
                       "again to go on",
                       file=sys.stderr)
                 sys.exit(3)

@@ -19,7 +19,7 @@ struct GrowArgs {
   std::vector<std::string> sets;
   std::string n, m, c, t, seed, mode, library, out, extend;
   bool resume = false, quiet = false;
-  std::optional<double> stop_after, stop_before;
+  std::optional<double> stop_after, stop_before, stop_at;
   double progress_every = GrowthRunOptions{}.progress_every;  // its default
 };
 
@@ -50,6 +50,7 @@ void run(const GrowArgs& a) {
   opt.extend = a.extend;
   opt.stop_after = GrowthRunOptions::TimeLimit::from_now(a.stop_after);
   opt.stop_before = GrowthRunOptions::TimeLimit::from_now(a.stop_before);
+  opt.stop_at = GrowthRunOptions::TimeLimit::from_now(a.stop_at);
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
   if (r.finished_before) return;
@@ -78,7 +79,7 @@ void add_grow_command(CLI::App& app) {
   sub->add_option("--extend", a->extend,
                   "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
                   "only growth.N, growth.C and output.path may differ from its configuration");
-  add_stop_options(sub, a->stop_after, a->stop_before);
+  add_stop_options(sub, a->stop_after, a->stop_before, a->stop_at);
   add_progress_option(sub, a->progress_every);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });

@@ -29,7 +29,7 @@ struct LibraryArgs {
   long only = 0;  // grow aggregate `only` alone (1..count); 0: all
   std::string seed, t;
   bool quiet = false;
-  std::optional<double> stop_after, stop_before;
+  std::optional<double> stop_after, stop_before, stop_at;
   double progress_every = GrowthRunOptions{}.progress_every;  // its default
 };
 
@@ -89,6 +89,7 @@ void run(const LibraryArgs& a) {
   // both limits count from the command's start
   const auto stop_after = GrowthRunOptions::TimeLimit::from_now(a.stop_after);
   const auto stop_before = GrowthRunOptions::TimeLimit::from_now(a.stop_before);
+  const auto stop_at = GrowthRunOptions::TimeLimit::from_now(a.stop_at);
   const std::uint64_t base_seed = g.plan.seed;
   for (long k = 0; k < a.count; ++k) {
     if (a.only != 0 && k + 1 != a.only) continue;
@@ -110,6 +111,7 @@ void run(const LibraryArgs& a) {
     opt.resume = true;  // an aggregate that an interrupted run left partway goes on from its checkpoint
     opt.stop_after = stop_after;
     opt.stop_before = stop_before;
+    opt.stop_at = stop_at;
     opt.config = to_json(cfg.resolved());
     const GrowthRunResult r = run_growth(gk, opt, true);
     // the stage file is the library aggregate; its sidecar holds the final
@@ -151,7 +153,7 @@ void add_library_command(CLI::App& app) {
   sub->add_option("--only", a->only,
                   "grow aggregate K alone (1..count; its own seed, so the library is the same), e.g. one per "
                   "task of an array job into the same DIR");
-  add_stop_options(sub, a->stop_after, a->stop_before);
+  add_stop_options(sub, a->stop_after, a->stop_before, a->stop_at);
   add_progress_option(sub, a->progress_every);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });

@@ -8,11 +8,14 @@
 #include <fstream>
 #include <optional>
 
+#include "cli/stop_signal.hpp"
+#include "core/byte_stream.hpp"
 #include "core/error.hpp"
 #include "core/version.hpp"
 #include "growth/collision_progress.hpp"
 #include "growth/progress_estimate.hpp"
 #include "io/aggregate_file.hpp"
+#include "io/collision_snapshot_file.hpp"
 #include "io/growth_records.hpp"
 #include "io/json_util.hpp"
 #include "io/library_file.hpp"
@@ -50,6 +53,54 @@ nlohmann::ordered_json metadata(const io::GrowthConfig& g, const GrowthRunOption
   j["collisions"] = recs;
   if (complete) j["metrics"] = io::metrics_json(st.aggregate, g.engine.density);
   return j;
+}
+
+// What the checkpoint file keeps of a state (its columns), as a fingerprint:
+// a collision in progress names the checkpoint it starts from by it.
+std::string checkpoint_fingerprint(const SphereStore& s) {
+  ByteWriter w;
+  w.put(s.pos);
+  w.put(s.radius);
+  w.put(s.mass);
+  w.put(s.vel);
+  w.put(s.omega);
+  w.put(s.body);
+  return bytes_fingerprint(w.bytes());
+}
+
+// The collision in progress beside the checkpoint cp, if it is the one that
+// comes after it, of this configuration; otherwise nothing (said on stderr
+// when there was a pair that does not fit: that collision runs again from its start).
+struct InProgress {
+  CollisionSnapshot snapshot;
+  double wall = 0.0;
+  std::optional<double> cpu;
+};
+std::optional<InProgress> load_in_progress(const std::string& path, const GrowthRunOptions& opt,
+                                           const GrowthState& cp) {
+  std::string why;
+  std::optional<io::CollisionSnapshotFile> f = io::read_collision_snapshot(path, why);
+  if (f) {
+    const nlohmann::json& m = f->meta;
+    const auto d = m.contains("config") ? first_difference(nlohmann::json(opt.config), m.at("config")) : std::nullopt;
+    if (!m.contains("config")) why = "it names no configuration";
+    else if (d) why = "it was made with another configuration (" + d->path + " is " + d->a + " here, " + d->b + " there)";
+    else if (m.value("projectiles_used", 0u) != cp.projectiles_used || f->snapshot.index != cp.projectiles_used ||
+             m.value("checkpoint", std::string()) != checkpoint_fingerprint(cp.aggregate))
+      why = "it is not of the collision after the checkpoint (stage " + std::to_string(cp.projectiles_used) + ")";
+  }
+  if (!why.empty()) {
+    if (!opt.quiet)
+      std::fprintf(stderr, "%s %s is left alone (%s): collision %u runs again from its start\n", opt.label.c_str(),
+                   path.c_str(), why.c_str(), cp.projectiles_used);
+    return std::nullopt;
+  }
+  if (!f) return std::nullopt;
+  InProgress p;
+  p.snapshot = std::move(f->snapshot);
+  p.wall = f->meta.value("wall_time_s", 0.0);
+  if (const auto cpu = f->meta.find("cpu_time_s"); cpu != f->meta.end() && cpu->is_number()) p.cpu = cpu->get<double>();
+  return p;
 }
 
 struct Checkpoint {
@@ -207,7 +258,9 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const std::clock_t c0 = std::clock();
   const std::string partial = g.output + ".partial";
   const std::string stages_partial = partial + ".stages";  // every stage so far, when kept
+  const std::string in_progress = partial + ".collision";  // the collision in progress of a stopped run
   GrowthRunResult res;
+  const StopSignals signals;  // SIGTERM, SIGINT: stop at the next check, keeping everything
 
   GrowthPlan plan = g.plan;
   const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
@@ -231,21 +284,42 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     }
   const bool extending = !cp && !opt.extend.empty();
   if (extending) cp = load_extension(opt.extend, opt, plan, g.engine.density);
+  std::optional<InProgress> going_on;  // the collision in progress of the run that made the checkpoint
+  std::string stage_print;  // checkpoint_fingerprint of the checkpoint on disk
   if (cp) {
     const std::string& from = cp->path;
     if (keep_stages) res.stages = checkpointed_stages(from, stages_partial, cp->state, extending);
+    if (!extending && plan.mode == GrowthMode::collisions && cp->state.projectiles_used < plan.C)
+      going_on = load_in_progress(in_progress, opt, cp->state);
+    stage_print = checkpoint_fingerprint(cp->state.aggregate);
     resume = std::move(cp->state);
-    wall_before = cp->wall;
-    cpu_before = cp->cpu;
-    if (!opt.quiet)
+    wall_before = going_on ? going_on->wall : cp->wall;
+    cpu_before = going_on ? going_on->cpu : cp->cpu;
+    if (!opt.quiet) {
       std::fprintf(stderr, "%s %s from %s after %u of %u projectiles (%.1f s of wall time before)\n",
                    opt.label.c_str(), extending ? "extending" : "resuming", from.c_str(),
                    resume->projectiles_used, plan.C, wall_before);
+      if (going_on)
+        std::fprintf(stderr, "%s going on with collision %u from step %llu of its attempt %u (%s)\n",
+                     opt.label.c_str(), going_on->snapshot.index,
+                     static_cast<unsigned long long>(going_on->snapshot.steps), going_on->snapshot.attempt + 1,
+                     in_progress.c_str());
+    }
   }
 
   const std::size_t first_record = resume ? resume->records.size() : 0;  // collisions before this run (ETA)
+  // The pace and the estimates count the collisions that ran wholly in this
+  // run: a collision gone on with from a stopped run is left out, with its wall time.
+  const std::size_t timed_from = first_record + (going_on ? 1 : 0);
+  double untimed_wall = 0.0;  // wall time of this run spent on it
   // the checkpoint on disk is whole, so the next one may keep it as the previous one
   bool checkpoint_whole = !cp || cp->path != io::previous_checkpoint(partial);
+  if (extending) {
+    // the own checkpoint from the start, as for a run from scratch: a stop in
+    // the first collision keeps that collision beside it
+    io::write_checkpoint(partial, resume->aggregate, metadata(g, opt, *resume, wall_before, cpu_before, false), false);
+    stage_print = checkpoint_fingerprint(resume->aggregate);
+  }
   const auto stop = [&](const std::string& why, std::uint32_t projectiles_used) {
     throw GrowthStopped("stopped (" + why + ") after " + std::to_string(projectiles_used) + " of " +
                         std::to_string(plan.C) + " projectiles; the checkpoint " + partial +
@@ -255,12 +329,24 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   // checkpoint holds; the collision after it is weighed at its first check,
   // where its own time step, and so its steps to the cap, are known
   double pace = 0.0;  // wall time per particle-step of this run's collisions (0: none yet)
+  // SIGTERM, SIGINT or --stop-at, if one of them asks to stop now
+  const auto stop_reason = [&]() -> std::optional<std::string> {
+    if (const int sig = StopSignals::received()) return std::string(signal_name(sig));
+    if (opt.stop_at && opt.stop_at->used() >= opt.stop_at->seconds) {
+      char msg[120];
+      std::snprintf(msg, sizeof msg, "--stop-at %g s, %.1f s used", opt.stop_at->seconds, opt.stop_at->used());
+      return std::string(msg);
+    }
+    return std::nullopt;
+  };
+  std::optional<std::string> pause_reason;
   std::uint32_t checkpointed = resume ? resume->projectiles_used : 0;
   bool weighed = false;  // the collision in progress was weighed already
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    pace = seconds_per_particle_step(st.records, first_record, plan.M, wall);
+    if (going_on && st.records.size() == first_record + 1) untimed_wall = wall;  // the collision gone on with ended
+    pace = seconds_per_particle_step(st.records, timed_from, plan.M, wall - untimed_wall);
     checkpointed = st.projectiles_used;
     weighed = false;
     if (keep_stages) res.stages.stages.push_back(stage_projectile(st.aggregate));
@@ -271,7 +357,9 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                            metadata(g, opt, st, wall_before + wall, cpu_total(cpu_before, c0), false),
                            checkpoint_whole);
       checkpoint_whole = true;
+      stage_print = checkpoint_fingerprint(st.aggregate);
     }
+    io::remove_collision_snapshot(in_progress);  // of a collision now done (or of another run)
     if (st.records.size() <= first_record) return;  // no collision of this run yet
     if (!opt.quiet) {
       const CollisionRecord& r = st.records.back();
@@ -281,18 +369,21 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       } else {
         // only collisions take steps; with the settle criterion also the
         // time left if the collisions to come all ran to the cap
-        const double eta = remaining_seconds(st.records, first_record, plan.M, plan.C, wall);
-        std::string cap;
-        if (!g.collision.fixed_duration)
-          cap = " (" +
-                readable_duration(remaining_seconds_at_cap(st.records, first_record, plan.M, plan.C, wall,
-                                                           g.collision.max_time)) +
-                " at the cap)";
+        // (none yet after a collision gone on with: this run did not time it whole)
+        std::string eta = "eta after the next collision";
+        if (st.records.size() > timed_from) {
+          eta = "eta " + readable_duration(remaining_seconds(st.records, timed_from, plan.M, plan.C, wall - untimed_wall));
+          if (!g.collision.fixed_duration)
+            eta += " (" +
+                   readable_duration(remaining_seconds_at_cap(st.records, timed_from, plan.M, plan.C,
+                                                              wall - untimed_wall, g.collision.max_time)) +
+                   " at the cap)";
+        }
         std::fprintf(stderr,
-                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s eta %s%s\n",
+                     "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s %s\n",
                      opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,
                      static_cast<unsigned long long>(r.steps), r.settled ? "settled" : "ran to max_time", r.retries,
-                     r.contacts, wall, readable_duration(eta).c_str(), cap.c_str());
+                     r.contacts, wall, eta.c_str());
       }
     }
     if (st.projectiles_used >= plan.C) return;
@@ -308,7 +399,9 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     };
     passed("--stop-after", opt.stop_after);
     passed("--stop-before", opt.stop_before);
+    if (const auto why = stop_reason()) stop(*why, st.projectiles_used);
   };
+  cb.pause = [&](const CollisionCheck&) { return (pause_reason = stop_reason()).has_value(); };
   const auto weigh = [&](const CollisionCheck& c) {
     // the first check of the first attempt; a run's first collision has no pace and always runs
     if (weighed || c.attempt != 0) return;
@@ -335,7 +428,29 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       if (auto line = progress.at(c, checkpointed, std::chrono::duration<double>(clock::now() - t0).count()))
         std::fprintf(stderr, "%s\n", line->c_str());
     };
-  res.state = grow(plan, g.engine, g.collision, cb, std::move(resume));
+  try {
+    res.state = grow(plan, g.engine, g.collision, cb, std::move(resume), going_on ? &going_on->snapshot : nullptr);
+  } catch (const CollisionPaused& p) {
+    // the checkpoint on disk is the stage this collision starts from
+    if (p.snapshot.index != checkpointed) throw std::logic_error("growth: a stopped collision is not the one after the checkpoint");
+    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    nlohmann::ordered_json meta;
+    meta["program"] = "dustagg";
+    meta["version"] = version;
+    meta["projectiles_used"] = checkpointed;
+    meta["checkpoint"] = stage_print;
+    meta["wall_time_s"] = wall_before + wall;
+    const std::optional<double> cpu = cpu_total(cpu_before, c0);
+    meta["cpu_time_s"] = cpu ? nlohmann::ordered_json(*cpu) : nlohmann::ordered_json(nullptr);
+    meta["config"] = opt.config;
+    io::write_collision_snapshot(in_progress, p.snapshot, meta);
+    throw GrowthStopped("stopped (" + pause_reason.value_or("asked to") + ") in collision " +
+                        std::to_string(p.snapshot.index) + " of " + std::to_string(plan.C - 1) + ", at step " +
+                        std::to_string(p.snapshot.steps) + " of its attempt " + std::to_string(p.snapshot.attempt + 1) +
+                        "; the checkpoint " + partial + " and the collision in progress " + in_progress +
+                        " are kept: the same command" + (opt.resume ? "" : " with --resume") +
+                        " goes on from that step");
+  }
   res.wall_seconds = std::chrono::duration<double>(clock::now() - t0).count();
   io::write_aggregate(g.output, res.state.aggregate,
                       metadata(g, opt, res.state, wall_before + res.wall_seconds, cpu_total(cpu_before, c0), true));
@@ -352,6 +467,7 @@ void remove_checkpoint(const std::string& output) {
   std::filesystem::remove(partial);
   std::filesystem::remove(partial + ".json");
   std::filesystem::remove(partial + ".stages");
+  io::remove_collision_snapshot(partial + ".collision");
 }
 
 }  // namespace dustagg::cli

@@ -5,6 +5,14 @@
 // PATH.partial.prev + .json, for a crash that tears it), resume from it, continue a
 // smaller growth of the same configuration (--extend), and the final
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
+//
+// A growth stopped inside a collision (--stop-at, SIGTERM, SIGINT) also keeps
+// the collision in progress, PATH.partial.collision + .json
+// (io/collision_snapshot_file.hpp), and --resume goes on with it from the
+// step where it stopped: the result is bit for bit that of the run that
+// never stopped. The pair names the checkpoint it belongs to (a fingerprint
+// of its state) and the configuration; one that does not match is left
+// alone, and the collision runs again from its start (the same result, later).
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -50,6 +58,9 @@ struct GrowthRunOptions {
   // (seconds_per_particle_step), would end past the limit; the collision is
   // dropped (the checkpoint is before it).
   std::optional<TimeLimit> stop_before;
+  // --stop-at: stop, checkpoint and collision in progress kept, at the first
+  // settle check (or stage) with at least the limit's seconds used.
+  std::optional<TimeLimit> stop_at;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };
 
@@ -60,8 +71,9 @@ struct GrowthRunResult {
   bool finished_before = false;  // --resume found the growth finished: nothing was grown or written
 };
 
-// Thrown when a run stops at --stop-after or --stop-before: its checkpoint is on disk and
-// --resume continues it (main exits with status 3).
+// Thrown when a run stops at --stop-after, --stop-before, --stop-at or a
+// signal (cli/stop_signal.hpp): its checkpoint (and collision in progress) is
+// on disk and --resume continues it (main exits with status 3).
 struct GrowthStopped : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -75,7 +87,8 @@ struct GrowthStopped : std::runtime_error {
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages);
 
 // Removes the checkpoint of the growth into `output` (OUT.partial, its .json
-// and .stages, and the previous one, OUT.partial.prev and its .json).
+// and .stages, the previous one, OUT.partial.prev and its .json, and the
+// collision in progress, OUT.partial.collision and its .json).
 void remove_checkpoint(const std::string& output);
 
 }  // namespace dustagg::cli

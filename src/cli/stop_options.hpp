@@ -4,6 +4,8 @@
 // ends past SECONDS of the command's wall time; --stop-before SECONDS stops
 // before a collision that, run to the cap, would end past SECONDS. Either way
 // the checkpoint is kept (growth_run.hpp, GrowthStopped; exit status 3).
+// --stop-at SECONDS stops at SECONDS, inside a collision, and keeps that
+// collision's state too, as SIGTERM and SIGINT do (cli/stop_signal.hpp).
 // Beside them --progress-every SECONDS, how often a long collision says how
 // far it is (growth/collision_progress.hpp).
 #include <cstdlib>
@@ -26,7 +28,8 @@ inline CLI::Validator seconds_validator() {
 }
 }  // namespace detail
 
-inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::optional<double>& before) {
+inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::optional<double>& before,
+                             std::optional<double>& at) {
   sub->add_option("--stop-after", after,
                   "stop after the first collision that ends with SECONDS of wall time used, keeping the "
                   "checkpoint (exit status 3; run again to continue: grow with --resume): for batch jobs with a time limit")
@@ -36,6 +39,12 @@ inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::o
                   "stop, keeping the checkpoint (exit status 3), before a collision that, if it ran to the cap "
                   "(collision.max_time) at its own time step and this run's pace, would end past SECONDS of wall "
                   "time: a batch job's limit less a margin (the first collision of a run always runs)")
+      ->type_name("SECONDS")
+      ->check(detail::seconds_validator());
+  sub->add_option("--stop-at", at,
+                  "stop at SECONDS of wall time, inside a collision if need be, keeping the checkpoint and the "
+                  "collision in progress (OUT.partial.collision; exit status 3): --resume goes on from that step, "
+                  "and the result is the same as without stopping. SIGTERM and SIGINT stop the same way at once")
       ->type_name("SECONDS")
       ->check(detail::seconds_validator());
 }

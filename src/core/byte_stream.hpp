@@ -4,6 +4,7 @@
 // for bit, so that a collision continued from them equals the uninterrupted
 // one. The bytes are those of this build on this machine (no byte order or
 // format conversion); ByteReader throws std::runtime_error when they run out.
+// Apart from that, bytes_fingerprint to recognise such bytes again.
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -70,5 +71,19 @@ class ByteReader {
   std::string_view bytes_;
   std::size_t pos_ = 0;
 };
+
+// A 64-bit FNV-1a hash of bytes, as 16 hex digits: tells a file's bytes
+// from other bytes (a torn or stale file), not a cryptographic hash.
+inline std::string bytes_fingerprint(std::string_view bytes) {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  static constexpr char hex[] = "0123456789abcdef";
+  std::string out(16, '0');
+  for (int k = 15; k >= 0; --k, h >>= 4) out[static_cast<std::size_t>(k)] = hex[h & 0xf];
+  return out;
+}
 
 }  // namespace dustagg

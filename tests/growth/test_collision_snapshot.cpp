@@ -88,7 +88,9 @@ void expect_same_as_unbroken(const SphereStore& start, const Projectile& proj, c
                                             << unbroken.seen.size() << ")";
   EXPECT_TRUE(stores_identical(broken.target, unbroken.target));
   ASSERT_EQ(broken.record.has_value(), unbroken.record.has_value()) << broken.failure << " / " << unbroken.failure;
-  if (unbroken.record) EXPECT_TRUE(records_identical({*broken.record}, {*unbroken.record}));
+  if (unbroken.record) {
+    EXPECT_TRUE(records_identical({*broken.record}, {*unbroken.record}));
+  }
   EXPECT_EQ(broken.failure, unbroken.failure);
 }
 

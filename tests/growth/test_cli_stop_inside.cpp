@@ -1,0 +1,216 @@
+// `dustagg grow` and `dustagg library` stopped inside a collision (--stop-at,
+// SIGTERM) keep the collision in progress beside the checkpoint
+// (OUT.partial.collision + .json, cli/growth_run.hpp), and --resume goes on
+// from the step where it stopped: the final files are byte for byte those of
+// the run that never stopped.
+#include <gtest/gtest.h>
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "growth_test_support.hpp"
+#include "io/library_file.hpp"
+#include "support/run_command.hpp"
+
+extern char** environ;
+
+namespace dustagg {
+namespace {
+
+namespace fs = std::filesystem;
+using growth_test::read_bytes;
+using growth_test::TempDir;
+using testing::CommandResult;
+using testing::run_dustagg;
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// --stop-at 0 stops each run at the second settle check it makes (a run's
+// first check never stops it, so each run goes on by at least one check):
+// here five runs stop inside collision 1, then one without a limit finishes.
+TEST(CliStopInside, StopAtStopsInsideACollisionAndResumesToTheSameFile) {
+  TempDir dir("cli_stop_at");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 6 --seed 11 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+
+  const std::string collision = out + ".partial.collision";
+  std::uint64_t last_steps = 0;
+  for (int run = 0; run < 5; ++run) {
+    r = run_dustagg("grow --N 6 --seed 11 --stop-at 0 --out " + out + (run ? " --resume" : ""));
+    ASSERT_EQ(r.rc, 3) << r.out;
+    EXPECT_NE(r.out.find("stopped (--stop-at 0 s, "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("in collision 1 of 5, at step "), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("the collision in progress " + collision + " are kept"), std::string::npos) << r.out;
+    if (run) {
+      EXPECT_NE(r.out.find("going on with collision 1 from step " + std::to_string(last_steps)), std::string::npos)
+          << r.out;
+    }
+    ASSERT_TRUE(fs::exists(collision)) << r.out;
+    const nlohmann::json meta = read_json(collision + ".json");
+    EXPECT_EQ(meta.at("collision").get<int>(), 1);
+    EXPECT_EQ(meta.at("projectiles_used").get<int>(), 1);
+    const auto steps = meta.at("steps").get<std::uint64_t>();
+    EXPECT_GT(steps, last_steps) << "a stopped run did not go on";
+    last_steps = steps;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  r = run_dustagg("grow --N 6 --seed 11 --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("eta after the next collision"), std::string::npos) << r.out;  // collision 1 was not timed whole
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped inside a collision and resumed differs from the unbroken run";
+  EXPECT_EQ(read_json(out + ".json")["collisions"], read_json(ref + ".json")["collisions"]);
+  EXPECT_FALSE(fs::exists(collision)) << "collision in progress left behind";
+  EXPECT_FALSE(fs::exists(collision + ".json"));
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
+// An extension stopped in its first collision goes on from there too (its
+// own checkpoint starts as the grown file's state).
+TEST(CliStopInside, AnExtensionStoppedInItsFirstCollisionGoesOnFromThere) {
+  TempDir dir("cli_stop_at_extend");
+  const std::string ref = dir.file("ref.txt"), small = dir.file("small.txt"), out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 6 --seed 11 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("grow --N 4 --seed 11 --quiet --out " + small);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("grow --N 6 --seed 11 --quiet --stop-at 0 --extend " + small + " --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("in collision 4 of 5"), std::string::npos) << r.out;
+  ASSERT_TRUE(fs::exists(out + ".partial"));
+  ASSERT_TRUE(fs::exists(out + ".partial.collision"));
+  r = run_dustagg("grow --N 6 --seed 11 --resume --extend " + small + " --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("going on with collision 4 from step "), std::string::npos) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+  EXPECT_EQ(read_json(out + ".json")["collisions"], read_json(ref + ".json")["collisions"]);
+}
+
+// A collision file that is not the state its json names (torn, or edited) is
+// left alone, said so, and the collision runs again from its start: the same file.
+TEST(CliStopInside, AForeignCollisionFileIsLeftAloneAndTheCollisionRunsAgain) {
+  TempDir dir("cli_stop_at_torn");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 5 --seed 4 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("grow --N 5 --seed 4 --quiet --stop-at 0 --out " + out);
+  ASSERT_EQ(r.rc, 3) << r.out;
+  const std::string collision = out + ".partial.collision";
+  {
+    std::fstream f(collision, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('\x5a');
+  }
+  r = run_dustagg("grow --N 5 --seed 4 --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find(collision + " is left alone ("), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("collision 1 runs again from its start"), std::string::npos) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+  EXPECT_FALSE(fs::exists(collision));
+
+  // and one of another configuration (here: its checkpoint) is not taken either
+  r = run_dustagg("grow --N 5 --seed 4 --quiet --stop-at 0 --out " + out + ".b");
+  ASSERT_EQ(r.rc, 3) << r.out;
+  r = run_dustagg("grow --N 5 --seed 5 --quiet --stop-at 0 --out " + out + ".c");
+  ASSERT_EQ(r.rc, 3) << r.out;
+  fs::copy_file(out + ".c.partial.collision", out + ".b.partial.collision", fs::copy_options::overwrite_existing);
+  fs::copy_file(out + ".c.partial.collision.json", out + ".b.partial.collision.json",
+                fs::copy_options::overwrite_existing);
+  r = run_dustagg("grow --N 5 --seed 4 --resume --out " + out + ".b");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("is left alone (it was made with another configuration (growth.seed"), std::string::npos)
+      << r.out;
+  EXPECT_EQ(read_bytes(out + ".b"), read_bytes(ref));
+}
+
+// SIGTERM (a batch system's time limit) stops the run at its next settle
+// check with exit status 3, keeping the checkpoint and the collision in
+// progress; --resume gives the unbroken run's file.
+TEST(CliStopInside, SigtermStopsTheRunAndResumeGivesTheSameFile) {
+  TempDir dir("cli_sigterm");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+
+  const std::string bin = DUSTAGG_BINARY;
+  std::vector<std::string> args{bin, "grow", "--N", "9", "--seed", "12", "--out", out};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  const std::string log = dir.file("log.txt");
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  // once the checkpoint holds 3 projectiles, a little into the next collision
+  const auto t0 = std::chrono::steady_clock::now();
+  bool finished = false;
+  int status = 0;
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    if (waitpid(pid, &status, WNOHANG) == pid) {
+      finished = true;
+      break;
+    }
+    try {
+      if (fs::exists(out + ".partial.json") && read_json(out + ".partial.json").at("projectiles_used").get<int>() >= 3)
+        break;
+    } catch (const std::exception&) {
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  ASSERT_FALSE(finished) << "the run finished before its checkpoint held 3 projectiles";
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGTERM);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGTERM ended the process instead of stopping the growth";
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  EXPECT_NE(read_bytes(log).find("stopped (SIGTERM) "), std::string::npos) << read_bytes(log);
+  ASSERT_FALSE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(out + ".partial"));
+
+  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped by SIGTERM and resumed differs from the unbroken run";
+}
+
+// The library's aggregates stop and go on the same way.
+TEST(CliStopInside, LibraryStoppedInsideCollisionsMakesTheSameLibrary) {
+  TempDir dir("cli_lib_stop_at");
+  const std::string ref = dir.file("ref"), lib = dir.file("lib");
+  CommandResult r = run_dustagg("library " + ref + " --count 1 --size 4 --seed 5 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  int stops = 0;
+  for (int run = 0; run < 400; ++run) {
+    r = run_dustagg("library " + lib + " --count 1 --size 4 --seed 5 --quiet --stop-at 0.02");
+    if (r.rc == 0) break;
+    ASSERT_EQ(r.rc, 3) << r.out;
+    ++stops;
+  }
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_GE(stops, 3);
+  const std::string a = io::library_aggregate_path(ref, 0), b = io::library_aggregate_path(lib, 0);
+  EXPECT_EQ(read_bytes(b), read_bytes(a)) << "the library aggregate differs from the unbroken one";
+  EXPECT_EQ(read_json(b + ".json")["collisions"], read_json(a + ".json")["collisions"]);
+  EXPECT_FALSE(fs::exists(b + ".final.partial.collision"));
+}
+
+}  // namespace
+}  // namespace dustagg
