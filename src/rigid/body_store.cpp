@@ -116,32 +116,30 @@ void update_member_velocities(const BodyStore& b, SphereStore& s) {
   }
 }
 
+namespace {
+// Every array of the store, in one order for saving and restoring.
+template <class Store, class F>
+void each_array(Store& b, F&& f) {
+  f(b.mass);
+  f(b.moments);
+  f(b.q);
+  f(b.pos);
+  f(b.vel);
+  f(b.omega_b);
+  f(b.force);
+  f(b.torque);
+  f(b.member_begin);
+  f(b.member);
+  f(b.offset_b);
+}
+}  // namespace
+
 void save_state(ByteWriter& w, const BodyStore& b) {
-  w.put(b.mass);
-  w.put(b.moments);
-  w.put(b.q);
-  w.put(b.pos);
-  w.put(b.vel);
-  w.put(b.omega_b);
-  w.put(b.force);
-  w.put(b.torque);
-  w.put(b.member_begin);
-  w.put(b.member);
-  w.put(b.offset_b);
+  each_array(b, [&](const auto& v) { w.put(v); });
 }
 
 void restore_state(ByteReader& r, BodyStore& b) {
-  r.get(b.mass);
-  r.get(b.moments);
-  r.get(b.q);
-  r.get(b.pos);
-  r.get(b.vel);
-  r.get(b.omega_b);
-  r.get(b.force);
-  r.get(b.torque);
-  r.get(b.member_begin);
-  r.get(b.member);
-  r.get(b.offset_b);
+  each_array(b, [&](auto& v) { r.get(v); });
 }
 
 }  // namespace dustagg::rigid

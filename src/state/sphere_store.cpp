@@ -75,30 +75,29 @@ void SphereStore::translate(const Vec3& shift) {
   for (auto& x : pos_prev) x -= shift;
 }
 
+namespace {
+// Every array of the store, in one order for saving and restoring.
+template <class Store, class F>
+void each_array(Store& s, F&& f) {
+  f(s.pos);
+  f(s.pos_prev);
+  f(s.vel);
+  f(s.omega);
+  f(s.force);
+  f(s.torque);
+  f(s.radius);
+  f(s.mass);
+  f(s.inertia);
+  f(s.body);
+}
+}  // namespace
+
 void save_state(ByteWriter& w, const SphereStore& s) {
-  w.put(s.pos);
-  w.put(s.pos_prev);
-  w.put(s.vel);
-  w.put(s.omega);
-  w.put(s.force);
-  w.put(s.torque);
-  w.put(s.radius);
-  w.put(s.mass);
-  w.put(s.inertia);
-  w.put(s.body);
+  each_array(s, [&](const auto& v) { w.put(v); });
 }
 
 void restore_state(ByteReader& r, SphereStore& s) {
-  r.get(s.pos);
-  r.get(s.pos_prev);
-  r.get(s.vel);
-  r.get(s.omega);
-  r.get(s.force);
-  r.get(s.torque);
-  r.get(s.radius);
-  r.get(s.mass);
-  r.get(s.inertia);
-  r.get(s.body);
+  each_array(s, [&](auto& v) { r.get(v); });
 }
 
 }  // namespace dustagg

@@ -57,6 +57,14 @@ TEST_P(EngineState, ARestoredRunGoesOnBitForBitAsTheUnbrokenOne) {
   first.save_state(w);
   const std::uint64_t builds_at_save = first.list_builds(), refreshes_at_save = first.far_refreshes();
 
+  // Without the carried-over state the run would differ: an engine that
+  // starts afresh from the saved spheres alone (forces recomputed, list
+  // rebuilt, stretches forgotten) does not reproduce the unbroken run.
+  SphereStore d = b;
+  Engine afresh(d, es);
+  afresh.run(half);
+  EXPECT_FALSE(bits_equal(d.pos, a.pos)) << "the test cannot tell a restored engine from a fresh one";
+
   SphereStore c = moving_aggregate();  // a fresh engine on the starting state, as a resumed job has
   Engine resumed(c, es);
   ByteReader r(w.bytes());
@@ -80,25 +88,6 @@ TEST_P(EngineState, ARestoredRunGoesOnBitForBitAsTheUnbrokenOne) {
   EXPECT_GT(unbroken.far_refreshes(), refreshes_at_save) << "no far refresh after the break";
   EXPECT_LT(unbroken.far_refreshes(), unbroken.steps()) << "far forces refreshed every step: the cache is not tested";
   EXPECT_GT(unbroken.contacts(), 0u);
-}
-
-// Without the carried-over state the run would differ: an engine that starts
-// afresh from the saved spheres alone (forces recomputed, list rebuilt,
-// stretches forgotten) does not reproduce the unbroken run.
-TEST_P(EngineState, RestartingFromTheSpheresAloneIsNotTheSame) {
-  constexpr std::uint64_t half = 20000;
-  SphereStore a = moving_aggregate();
-  const EngineSettings es = resolve(config(GetParam()), a, 3.0);
-  SphereStore b = a;
-  Engine unbroken(a, es);
-  unbroken.run(2 * half);
-  {
-    Engine first(b, es);
-    first.run(half);
-  }
-  Engine afresh(b, es);  // reset_after_edit: what a checkpoint of the spheres alone would give
-  afresh.run(half);
-  EXPECT_FALSE(bits_equal(b.pos, a.pos));
 }
 
 INSTANTIATE_TEST_SUITE_P(Laws, EngineState, testing::Values(SlidingLaw::kinetic, SlidingLaw::spring),

@@ -3,9 +3,7 @@
 // with metadata, clear configuration errors (exit code 2, key named).
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -33,8 +31,6 @@
 #include "io/library_file.hpp"
 #include "io/read_growth_config.hpp"
 #include "support/run_command.hpp"
-
-extern char** environ;
 
 namespace dustagg {
 namespace {
@@ -588,18 +584,7 @@ TEST(CliGrow, ResumeAfterAKilledRun) {
   CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
   ASSERT_EQ(r.rc, 0) << r.out;
 
-  const std::string bin = DUSTAGG_BINARY;
-  std::vector<std::string> args{bin, "grow", "--N", "9", "--seed", "12", "--quiet", "--out", out};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--quiet", "--out", out});
   // wait until the checkpoint holds at least 3 projectiles, then kill
   const auto t0 = std::chrono::steady_clock::now();
   std::uint32_t used = 0;

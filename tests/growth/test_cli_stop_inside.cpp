@@ -5,11 +5,8 @@
 // the run that never stopped.
 #include <gtest/gtest.h>
 
-#include <fcntl.h>
 #include <signal.h>
-#include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -23,8 +20,6 @@
 #include "growth_test_support.hpp"
 #include "io/library_file.hpp"
 #include "support/run_command.hpp"
-
-extern char** environ;
 
 namespace dustagg {
 namespace {
@@ -147,19 +142,8 @@ TEST(CliStopInside, SigtermStopsTheRunAndResumeGivesTheSameFile) {
   CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
   ASSERT_EQ(r.rc, 0) << r.out;
 
-  const std::string bin = DUSTAGG_BINARY;
-  std::vector<std::string> args{bin, "grow", "--N", "9", "--seed", "12", "--out", out};
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
   const std::string log = dir.file("log.txt");
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  ASSERT_EQ(posix_spawn(&pid, bin.c_str(), &fa, nullptr, argv.data(), environ), 0);
-  posix_spawn_file_actions_destroy(&fa);
+  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
   // once the checkpoint holds 3 projectiles, a little into the next collision
   const auto t0 = std::chrono::steady_clock::now();
   bool finished = false;

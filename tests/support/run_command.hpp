@@ -1,11 +1,18 @@
 #pragma once
-// Runs the dustagg executable as a user would, capturing stdout+stderr.
+// Runs the dustagg executable as a user would, capturing stdout+stderr; or
+// starts it in the background (to signal or kill it while it runs).
+#include <fcntl.h>
+#include <spawn.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
 #include <memory>
+#include <stdexcept>
 #include <string>
+#include <vector>
+
+extern char** environ;
 
 namespace dustagg::testing {
 
@@ -22,6 +29,25 @@ inline CommandResult run_dustagg(const std::string& args) {
   while (fgets(buf.data(), buf.size(), p)) out += buf.data();
   const int status = pclose(p);
   return {WEXITSTATUS(status), out};
+}
+
+// Starts `dustagg ARGS...` without waiting, stdout to /dev/null and stderr
+// to stderr_path; returns its pid (waitpid it).
+inline pid_t spawn_dustagg(const std::vector<std::string>& args, const std::string& stderr_path = "/dev/null") {
+  std::vector<std::string> all{DUSTAGG_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error("cannot start " + all[0]);
+  return pid;
 }
 
 }  // namespace dustagg::testing
