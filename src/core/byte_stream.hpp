@@ -2,8 +2,9 @@
 // Raw bytes of plain values and vectors of them, for the state of a collision
 // in progress (growth/collision.hpp, CollisionSnapshot): doubles are kept bit
 // for bit, so that a collision continued from them equals the uninterrupted
-// one. The bytes are those of this build on this machine (no byte order or
-// format conversion); ByteReader throws std::runtime_error when they run out.
+// one. The bytes are in this machine's number format and the struct layouts
+// of this build (no byte order or format conversion: read them on the same
+// kind of machine); ByteReader throws std::runtime_error when they run out.
 // Apart from that, bytes_fingerprint to recognise such bytes again.
 #include <cstddef>
 #include <cstdint>

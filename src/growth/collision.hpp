@@ -84,8 +84,8 @@ using CollisionProgress = std::function<void(const CollisionCheck&)>;
 // A collision stopped at one of its settle checks (for a batch job's time
 // limit, cli/growth_run.hpp), with all it needs to go on: collide() given it
 // continues the collision exactly as if it had never stopped -- the same
-// steps, the same final state and record, bit for bit. The state is bytes of
-// this build on this machine (core/byte_stream.hpp).
+// steps, the same final state and record, bit for bit. The state is raw
+// bytes in this machine's number format (core/byte_stream.hpp).
 struct CollisionSnapshot {
   std::uint32_t index = 0;    // collision number k
   std::uint32_t attempt = 0;  // the attempt in progress
