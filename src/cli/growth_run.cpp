@@ -68,8 +68,9 @@ std::string checkpoint_fingerprint(const SphereStore& s) {
   return bytes_fingerprint(w.bytes());
 }
 
-// The collision in progress beside the checkpoint cp, if it is the one that
-// comes after it, of this configuration; otherwise nothing (said on stderr
+// The collision in progress beside the checkpoint cp (whose
+// checkpoint_fingerprint is cp_print), if it is the one that comes after it,
+// of this configuration; otherwise nothing (said on stderr
 // when there was a pair that does not fit: that collision runs again from its start).
 struct InProgress {
   CollisionSnapshot snapshot;
@@ -77,7 +78,7 @@ struct InProgress {
   std::optional<double> cpu;
 };
 std::optional<InProgress> load_in_progress(const std::string& path, const GrowthRunOptions& opt,
-                                           const GrowthState& cp) {
+                                           const GrowthState& cp, const std::string& cp_print) {
   std::string why;
   std::optional<io::CollisionSnapshotFile> f = io::read_collision_snapshot(path, why);
   if (f) {
@@ -86,7 +87,7 @@ std::optional<InProgress> load_in_progress(const std::string& path, const Growth
     if (!m.contains("config")) why = "it names no configuration";
     else if (d) why = "it was made with another configuration (" + d->path + " is " + d->a + " here, " + d->b + " there)";
     else if (m.value("projectiles_used", 0u) != cp.projectiles_used || f->snapshot.index != cp.projectiles_used ||
-             m.value("checkpoint", std::string()) != checkpoint_fingerprint(cp.aggregate))
+             m.value("checkpoint", std::string()) != cp_print)
       why = "it is not of the collision after the checkpoint (stage " + std::to_string(cp.projectiles_used) + ")";
   }
   if (!why.empty()) {
@@ -289,9 +290,9 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (cp) {
     const std::string& from = cp->path;
     if (keep_stages) res.stages = checkpointed_stages(from, stages_partial, cp->state, extending);
-    if (!extending && plan.mode == GrowthMode::collisions && cp->state.projectiles_used < plan.C)
-      going_on = load_in_progress(in_progress, opt, cp->state);
     stage_print = checkpoint_fingerprint(cp->state.aggregate);
+    if (!extending && plan.mode == GrowthMode::collisions && cp->state.projectiles_used < plan.C)
+      going_on = load_in_progress(in_progress, opt, cp->state, stage_print);
     resume = std::move(cp->state);
     wall_before = going_on ? going_on->wall : cp->wall;
     cpu_before = going_on ? going_on->cpu : cp->cpu;
@@ -317,8 +318,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (extending) {
     // the own checkpoint from the start, as for a run from scratch: a stop in
     // the first collision keeps that collision beside it
+    // (stage_print is already FILE's state's)
     io::write_checkpoint(partial, resume->aggregate, metadata(g, opt, *resume, wall_before, cpu_before, false), false);
-    stage_print = checkpoint_fingerprint(resume->aggregate);
   }
   const auto stop = [&](const std::string& why, std::uint32_t projectiles_used) {
     throw GrowthStopped("stopped (" + why + ") after " + std::to_string(projectiles_used) + " of " +

@@ -16,6 +16,8 @@
 #include <unistd.h>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "growth/fragment_library.hpp"
 #include "growth/grow.hpp"
 #include "state/sphere_store.hpp"
@@ -44,6 +46,11 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+inline nlohmann::json read_json(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
 
 inline std::string read_bytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

@@ -38,15 +38,11 @@ namespace {
 namespace fs = std::filesystem;
 using growth_test::min_distance_ratio;
 using growth_test::read_bytes;
+using growth_test::read_json;
 using growth_test::stores_identical;
 using growth_test::TempDir;
 using testing::CommandResult;
 using testing::run_dustagg;
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
 
 // The in-process equivalent of `dustagg grow` with these overrides.
 io::GrowthConfig config_of(const std::vector<std::string>& sets) {

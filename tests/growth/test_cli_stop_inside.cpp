@@ -26,14 +26,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using growth_test::read_bytes;
+using growth_test::read_json;
 using growth_test::TempDir;
 using testing::CommandResult;
 using testing::run_dustagg;
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
 
 // --stop-at 0 stops each run at the second settle check it makes (a run's
 // first check never stops it, so each run goes on by at least one check):
