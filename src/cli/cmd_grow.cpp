@@ -21,6 +21,7 @@ struct GrowArgs {
   bool resume = false, quiet = false;
   std::optional<double> stop_after, stop_before, stop_at;
   double progress_every = GrowthRunOptions{}.progress_every;  // its default
+  double collision_save_every = GrowthRunOptions{}.collision_save_every;
 };
 
 void run(const GrowArgs& a) {
@@ -46,6 +47,7 @@ void run(const GrowArgs& a) {
   opt.label = "[grow seed " + std::to_string(g.plan.seed) + "]";
   opt.quiet = a.quiet;
   opt.progress_every = a.progress_every;
+  opt.collision_save_every = a.collision_save_every;
   opt.resume = a.resume;
   opt.extend = a.extend;
   opt.stop_after = GrowthRunOptions::TimeLimit::from_now(a.stop_after);
@@ -80,6 +82,7 @@ void add_grow_command(CLI::App& app) {
                   "continue the growth in FILE (a grown aggregate or a checkpoint, with its .json) to this N; "
                   "only growth.N, growth.C and output.path may differ from its configuration");
   add_stop_options(sub, a->stop_after, a->stop_before, a->stop_at);
+  add_save_option(sub, a->collision_save_every);
   add_progress_option(sub, a->progress_every);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });

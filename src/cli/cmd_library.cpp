@@ -31,6 +31,7 @@ struct LibraryArgs {
   bool quiet = false;
   std::optional<double> stop_after, stop_before, stop_at;
   double progress_every = GrowthRunOptions{}.progress_every;  // its default
+  double collision_save_every = GrowthRunOptions{}.collision_save_every;
 };
 
 // Everything the growth of one library aggregate into `output`
@@ -108,6 +109,7 @@ void run(const LibraryArgs& a) {
     opt.label = "[library " + std::to_string(k + 1) + "/" + std::to_string(a.count) + "]";
     opt.quiet = a.quiet;
     opt.progress_every = a.progress_every;
+    opt.collision_save_every = a.collision_save_every;
     opt.resume = true;  // an aggregate that an interrupted run left partway goes on from its checkpoint
     opt.stop_after = stop_after;
     opt.stop_before = stop_before;
@@ -154,6 +156,7 @@ void add_library_command(CLI::App& app) {
                   "grow aggregate K alone (1..count; its own seed, so the library is the same), e.g. one per "
                   "task of an array job into the same DIR");
   add_stop_options(sub, a->stop_after, a->stop_before, a->stop_at);
+  add_save_option(sub, a->collision_save_every);
   add_progress_option(sub, a->progress_every);
   sub->add_flag("--quiet", a->quiet, "no progress lines");
   sub->callback([a] { run(*a); });

@@ -343,6 +343,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   std::optional<std::string> pause_reason;
   std::uint32_t checkpointed = resume ? resume->projectiles_used : 0;
   bool weighed = false;  // the collision in progress was weighed already
+  auto last_save = clock::now();  // of the collision in progress (--collision-save-every), or its start
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
@@ -350,6 +351,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     pace = seconds_per_particle_step(st.records, timed_from, plan.M, wall - untimed_wall);
     checkpointed = st.projectiles_used;
     weighed = false;
+    last_save = clock::now();
     if (keep_stages) res.stages.stages.push_back(stage_projectile(st.aggregate));
     if (st.projectiles_used < plan.C) {
       // the stages go first, so that they are never behind the state
@@ -403,6 +405,33 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     if (const auto why = stop_reason()) stop(*why, st.projectiles_used);
   };
   cb.pause = [&](const CollisionCheck&) { return (pause_reason = stop_reason()).has_value(); };
+  // the collision in progress beside the checkpoint it starts from, as a stop keeps it
+  const auto write_in_progress = [&](const CollisionSnapshot& snap) {
+    if (snap.index != checkpointed) throw std::logic_error("growth: a stopped collision is not the one after the checkpoint");
+    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
+    nlohmann::ordered_json meta;
+    meta["program"] = "dustagg";
+    meta["version"] = version;
+    meta["projectiles_used"] = checkpointed;
+    meta["checkpoint"] = stage_print;
+    meta["wall_time_s"] = wall_before + wall;
+    const std::optional<double> cpu = cpu_total(cpu_before, c0);
+    meta["cpu_time_s"] = cpu ? nlohmann::ordered_json(*cpu) : nlohmann::ordered_json(nullptr);
+    meta["config"] = opt.config;
+    io::write_collision_snapshot(in_progress, snap, meta);
+  };
+  // --collision-save-every: the same, without stopping, every so often inside
+  // a long collision (counted from its start or the last save), so that a
+  // kill (SIGKILL, a crash, a lost node) loses at most that much of it
+  if (opt.collision_save_every > 0.0) {
+    cb.save.due = [&](const CollisionCheck&) {
+      return std::chrono::duration<double>(clock::now() - last_save).count() >= opt.collision_save_every;
+    };
+    cb.save.write = [&](const CollisionSnapshot& snap) {
+      write_in_progress(snap);
+      last_save = clock::now();
+    };
+  }
   const auto weigh = [&](const CollisionCheck& c) {
     // the first check of the first attempt; a run's first collision has no pace and always runs
     if (weighed || c.attempt != 0) return;
@@ -432,19 +461,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   try {
     res.state = grow(plan, g.engine, g.collision, cb, std::move(resume), going_on ? &going_on->snapshot : nullptr);
   } catch (const CollisionPaused& p) {
-    // the checkpoint on disk is the stage this collision starts from
-    if (p.snapshot.index != checkpointed) throw std::logic_error("growth: a stopped collision is not the one after the checkpoint");
-    const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    nlohmann::ordered_json meta;
-    meta["program"] = "dustagg";
-    meta["version"] = version;
-    meta["projectiles_used"] = checkpointed;
-    meta["checkpoint"] = stage_print;
-    meta["wall_time_s"] = wall_before + wall;
-    const std::optional<double> cpu = cpu_total(cpu_before, c0);
-    meta["cpu_time_s"] = cpu ? nlohmann::ordered_json(*cpu) : nlohmann::ordered_json(nullptr);
-    meta["config"] = opt.config;
-    io::write_collision_snapshot(in_progress, p.snapshot, meta);
+    write_in_progress(p.snapshot);
     throw GrowthStopped("stopped (" + pause_reason.value_or("asked to") + ") in collision " +
                         std::to_string(p.snapshot.index) + " of " + std::to_string(plan.C - 1) + ", at step " +
                         std::to_string(p.snapshot.steps) + " of its attempt " + std::to_string(p.snapshot.attempt + 1) +

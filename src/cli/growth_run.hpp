@@ -13,6 +13,9 @@
 // never stopped. The pair names the checkpoint it belongs to (a fingerprint
 // of its state) and the configuration; one that does not match is left
 // alone, and the collision runs again from its start (the same result, later).
+// Inside a long collision the pair is also written every
+// --collision-save-every seconds (600 by default) without stopping, so that
+// a run killed outright (SIGKILL, a crash) goes on from there too.
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -61,6 +64,10 @@ struct GrowthRunOptions {
   // --stop-at: stop, checkpoint and collision in progress kept, at the first
   // settle check (or stage) with at least the limit's seconds used.
   std::optional<TimeLimit> stop_at;
+  // --collision-save-every: seconds of wall time between the saves of the
+  // collision in progress (as a stop keeps it) inside a long collision, so
+  // that a kill or crash loses at most that much of it; 0: saved only when stopped.
+  double collision_save_every = 600.0;
   nlohmann::ordered_json config;         // the full resolved configuration (metadata)
 };
 

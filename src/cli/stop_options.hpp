@@ -6,6 +6,8 @@
 // the checkpoint is kept (growth_run.hpp, GrowthStopped; exit status 3).
 // --stop-at SECONDS stops at SECONDS, inside a collision, and keeps that
 // collision's state too, as SIGTERM and SIGINT do (cli/stop_signal.hpp).
+// --collision-save-every SECONDS writes that state every SECONDS inside a
+// long collision without stopping (for a kill that gives no warning).
 // Beside them --progress-every SECONDS, how often a long collision says how
 // far it is (growth/collision_progress.hpp).
 #include <cstdlib>
@@ -47,6 +49,16 @@ inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::o
                   "and the result is the same as without stopping. SIGTERM and SIGINT stop the same way at once")
       ->type_name("SECONDS")
       ->check(detail::seconds_validator());
+}
+
+inline void add_save_option(CLI::App* sub, double& every) {
+  sub->add_option("--collision-save-every", every,
+                  "inside a long collision, write the collision in progress (OUT.partial.collision, as --stop-at "
+                  "keeps it) every SECONDS of wall time and go on, so that a run killed outright (SIGKILL, a crash) "
+                  "loses at most that much: --resume goes on from there; 0: only when stopped")
+      ->type_name("SECONDS")
+      ->check(detail::seconds_validator())
+      ->capture_default_str();
 }
 
 inline void add_progress_option(CLI::App* sub, double& every) {

@@ -68,7 +68,7 @@ CollisionPaused::CollisionPaused(CollisionSnapshot s)
 CollisionRecord collide(SphereStore& target, const Projectile& proj, const EngineConfig& engine,
                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
                         const CollisionProgress& progress, bool weld, const CollisionPause& pause,
-                        const CollisionSnapshot* resume) {
+                        const CollisionSnapshot* resume, const CollisionSave& save) {
   validate(settings);
   if (resume && resume->index != index)
     throw std::invalid_argument("collide: the snapshot is of collision " + std::to_string(resume->index) +
@@ -123,6 +123,19 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
       criterion.restore_state(r);
       if (!r.at_end()) throw std::invalid_argument("collide: the snapshot's state is longer than this collision's");
     }
+    // the state at a check: what a stop there keeps, or an autosave writes
+    const auto snapshot = [&](const Engine& en) {
+      CollisionSnapshot snap;
+      snap.index = index;
+      snap.attempt = attempt;
+      snap.steps = en.steps();
+      snap.record = rec_before;
+      ByteWriter w;
+      en.save_state(w);
+      criterion.save_state(w);
+      snap.state = w.take();
+      return snap;
+    };
     bool paused = false;
     auto check = [&](const Engine& en) {
       CollisionCheck c;
@@ -141,19 +154,13 @@ CollisionRecord collide(SphereStore& target, const Projectile& proj, const Engin
       const bool settled = !settings.fixed_duration && criterion.observe(c);
       const bool first = std::exchange(first_check, false);
       if (!settled && !first && pause && pause(c)) paused = true;
+      // (the engine stops at once when told to, so this is the state a stop here keeps)
+      else if (!settled && save.due && save.due(c)) save.write(snapshot(en));
       return settled || paused;
     };
     e.run(max_steps - std::min(e.steps(), max_steps), settings.check_every, check);
     if (paused) {
-      CollisionSnapshot snap;
-      snap.index = index;
-      snap.attempt = attempt;
-      snap.steps = e.steps();
-      snap.record = rec_before;
-      ByteWriter w;
-      e.save_state(w);
-      criterion.save_state(w);
-      snap.state = w.take();
+      CollisionSnapshot snap = snapshot(e);
       target = before;  // leave the caller's aggregate as it was
       throw CollisionPaused(std::move(snap));
     }

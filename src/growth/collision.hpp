@@ -100,6 +100,16 @@ struct CollisionSnapshot {
 // every call go on by at least one check, however often it is stopped.)
 using CollisionPause = std::function<bool(const CollisionCheck&)>;
 
+// Asked at the same checks as CollisionPause, when that did not stop the
+// collision: `due` true hands `write` the snapshot of the collision there --
+// the one CollisionPaused would carry -- and the collision goes on, unchanged
+// by it (a growth's timed autosave, so that a kill loses little of a long
+// collision; cli/growth_run.hpp).
+struct CollisionSave {
+  std::function<bool(const CollisionCheck&)> due;
+  std::function<void(const CollisionSnapshot&)> write;
+};
+
 // Thrown by collide() when `pause` said stop; the target is left as it was before the collision.
 struct CollisionPaused : std::runtime_error {
   explicit CollisionPaused(CollisionSnapshot s);
@@ -114,7 +124,7 @@ struct CollisionPaused : std::runtime_error {
 CollisionRecord collide(SphereStore& target, const Projectile& projectile, const EngineConfig& engine,
                         const CollisionSettings& settings, std::uint64_t seed, std::uint32_t index,
                         const CollisionProgress& progress = {}, bool weld = false, const CollisionPause& pause = {},
-                        const CollisionSnapshot* resume = nullptr);
+                        const CollisionSnapshot* resume = nullptr, const CollisionSave& save = {});
 
 // Places a projectile for sequential sticking: it sticks where it first
 // touches, at rest. The record holds index, offset, R_t and misses. With

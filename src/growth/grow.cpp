@@ -86,7 +86,8 @@ GrowthState grow(const GrowthPlan& plan, const EngineConfig& engine, const Colli
       st.records.push_back(stick(st.aggregate, proj, engine.density, plan.seed, p, plan.weld));
     } else {
       st.records.push_back(collide(st.aggregate, proj, engine, collision, plan.seed, p, callbacks.on_progress,
-                                   plan.weld, callbacks.pause, std::exchange(collision_in_progress, nullptr)));
+                                   plan.weld, callbacks.pause, std::exchange(collision_in_progress, nullptr),
+                                   callbacks.save));
     }
     st.projectiles_used = p + 1;
     if (callbacks.on_stage) callbacks.on_stage(st);

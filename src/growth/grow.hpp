@@ -50,6 +50,8 @@ struct GrowthCallbacks {
   // Asked at the settle checks of each collision (collision.hpp): true stops
   // the growth there with CollisionPaused, whose snapshot continues it.
   CollisionPause pause;
+  // A snapshot of the collision in progress, taken now and then without stopping it (collision.hpp).
+  CollisionSave save;
 };
 
 // The projectile number p (0 = initial target) of a plan.

@@ -1,5 +1,6 @@
 // `dustagg grow` and `dustagg library` stopped inside a collision (--stop-at,
-// SIGTERM) keep the collision in progress beside the checkpoint
+// SIGTERM), or killed after a timed save (--collision-save-every), keep the
+// collision in progress beside the checkpoint
 // (OUT.partial.collision + .json, cli/growth_run.hpp), and --resume goes on
 // from the step where it stopped: the final files are byte for byte those of
 // the run that never stopped.
@@ -169,6 +170,57 @@ TEST(CliStopInside, SigtermStopsTheRunAndResumeGivesTheSameFile) {
   r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped by SIGTERM and resumed differs from the unbroken run";
+}
+
+// --collision-save-every writes the collision in progress while the run goes
+// on, so that one killed outright (SIGKILL: no chance to save) goes on from
+// the last save: the process is frozen (SIGSTOP) where a whole pair of
+// collision files of collision >= 3 is on disk, killed there, and --resume
+// goes on from that pair's step to the unbroken run's file.
+TEST(CliStopInside, AKilledRunGoesOnFromTheLastTimedSave) {
+  TempDir dir("cli_sigkill");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+
+  const std::string collision = out + ".partial.collision";
+  const pid_t pid = testing::spawn_dustagg(
+      {"grow", "--N", "9", "--seed", "12", "--collision-save-every", "0.001", "--out", out}, dir.file("log.txt"));
+  const auto t0 = std::chrono::steady_clock::now();
+  std::uint64_t saved_steps = 0;
+  int saved_collision = 0;
+  int status = 0;
+  while (saved_steps == 0) {
+    ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60)) << "no collision file seen";
+    ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the run finished before a save of collision 3 was seen";
+    std::this_thread::sleep_for(std::chrono::milliseconds(3));
+    kill(pid, SIGSTOP);
+    waitpid(pid, &status, WUNTRACED);
+    try {  // a pair written whole (the state's size as its json says)
+      const nlohmann::json meta = read_json(collision + ".json");
+      if (meta.at("collision").get<int>() >= 3 &&
+          fs::file_size(collision) == meta.at("state_bytes").get<std::uintmax_t>()) {
+        saved_steps = meta.at("steps").get<std::uint64_t>();
+        saved_collision = meta.at("collision").get<int>();
+      }
+    } catch (const std::exception&) {
+    }
+    if (saved_steps == 0) kill(pid, SIGCONT);
+  }
+  kill(pid, SIGKILL);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFSIGNALED(status));
+  ASSERT_FALSE(fs::exists(out));
+
+  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("going on with collision " + std::to_string(saved_collision) + " from step " +
+                       std::to_string(saved_steps) + " "),
+            std::string::npos)
+      << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "killed and resumed from a timed save differs from the unbroken run";
+  EXPECT_EQ(read_json(out + ".json")["collisions"], read_json(ref + ".json")["collisions"]);
+  EXPECT_FALSE(fs::exists(collision)) << "collision in progress left behind";
 }
 
 // The library's aggregates stop and go on the same way.

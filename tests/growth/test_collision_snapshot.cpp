@@ -195,6 +195,57 @@ TEST(CollisionSnapshot, AGrowthByWeldedFragmentsStoppedInsideItsCollisionsIsTheU
   expect_growth_survives_stops(plan, 5);
 }
 
+// An autosave (CollisionSave) at every check leaves the collision as it was,
+// each saved snapshot is the one a stop at that check keeps, byte for byte,
+// and going on from any of them (a run killed after that save) ends as the
+// unbroken collision -- with the kinetic law and the spring law's stretches.
+TEST_P(CollisionSnapshotLaw, SavedWithoutStoppingItIsTheUnbrokenCollisionAndEverySaveGoesOn) {
+  EngineConfig engine;
+  engine.contact.sliding_law = GetParam();
+  const Next x = next_collision(6, 31, engine);
+  const CollisionSettings settings;
+  const Outcome unbroken = collide_stopping(x.state.aggregate, x.projectile, engine, settings, x.plan.seed, 6, false,
+                                            [](std::uint64_t) { return false; });
+  ASSERT_TRUE(unbroken.record);
+
+  std::vector<CollisionSnapshot> saved;
+  CollisionSave save;
+  save.due = [](const CollisionCheck&) { return true; };
+  save.write = [&](const CollisionSnapshot& s) { saved.push_back(s); };
+  SphereStore target = x.state.aggregate;
+  const CollisionRecord rec =
+      collide(target, x.projectile, engine, settings, x.plan.seed, 6, {}, false, {}, nullptr, save);
+  EXPECT_TRUE(stores_identical(target, unbroken.target)) << "saving changed the collision";
+  EXPECT_TRUE(records_identical({rec}, {*unbroken.record}));
+  // one save per check but the last (where it settled)
+  ASSERT_EQ(saved.size() + 1, unbroken.seen.size());
+  ASSERT_GE(saved.size(), 50u) << "too short a collision to test anything";
+
+  for (const std::size_t k : {std::size_t{0}, saved.size() / 2, saved.size() - 1}) {
+    // the stop at check k keeps the same bytes
+    std::uint64_t checks = 0;
+    SphereStore t = x.state.aggregate;
+    std::optional<CollisionSnapshot> stopped;
+    try {
+      collide(t, x.projectile, engine, settings, x.plan.seed, 6, {}, false,
+              [&](const CollisionCheck&) { return checks++ + 1 == k; });
+    } catch (const CollisionPaused& p) {
+      stopped = p.snapshot;
+    }
+    if (k > 0) {  // (a call's first check cannot stop it)
+      ASSERT_TRUE(stopped) << "check " << k;
+      EXPECT_EQ(stopped->steps, saved[k].steps);
+      EXPECT_TRUE(stopped->state == saved[k].state) << "the save at check " << k << " is not what a stop keeps";
+    }
+    // and the run killed after save k goes on from it to the same end
+    SphereStore going_on = x.state.aggregate;
+    const CollisionRecord r =
+        collide(going_on, x.projectile, engine, settings, x.plan.seed, 6, {}, false, {}, &saved[k]);
+    EXPECT_TRUE(stores_identical(going_on, unbroken.target)) << "from the save at check " << k;
+    EXPECT_TRUE(records_identical({r}, {*unbroken.record})) << "from the save at check " << k;
+  }
+}
+
 TEST(CollisionSnapshot, ASnapshotOfAnotherCollisionIsRefused) {
   const Next x = next_collision(4, 9, EngineConfig{});
   std::optional<CollisionSnapshot> snap;
