@@ -20,7 +20,9 @@
 namespace dustagg::io {
 
 // The layout of the state's bytes; a file of another layout is not read.
-// Raise it whenever what Engine, SettleCriterion or their parts save changes.
+// Raise it whenever what Engine, SettleCriterion or their parts save changes
+// (test CollisionSnapshot.ItsLayoutChangesOnlyWithTheStateFormat pins the
+// state's size per format, and fails on a change of size until it is raised).
 inline constexpr int collision_state_format = 1;
 
 void write_collision_snapshot(const std::string& path, const CollisionSnapshot& s, nlohmann::ordered_json meta);

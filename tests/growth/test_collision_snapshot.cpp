@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <cstring>
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,6 +18,7 @@
 #include "growth/collision.hpp"
 #include "growth/grow.hpp"
 #include "growth_test_support.hpp"
+#include "io/collision_snapshot_file.hpp"
 
 namespace dustagg {
 namespace {
@@ -244,6 +246,56 @@ TEST_P(CollisionSnapshotLaw, SavedWithoutStoppingItIsTheUnbrokenCollisionAndEver
     EXPECT_TRUE(stores_identical(going_on, unbroken.target)) << "from the save at check " << k;
     EXPECT_TRUE(records_identical({r}, {*unbroken.record})) << "from the save at check " << k;
   }
+}
+
+EngineConfig config(SlidingLaw law) {
+  EngineConfig c;
+  c.contact.sliding_law = law;
+  return c;
+}
+
+// The size of the state stopped at the first check with a contact in the
+// first collision of a growth.
+std::size_t first_snapshot_size(const GrowthPlan& plan, const EngineConfig& engine) {
+  GrowthCallbacks cb;
+  cb.pause = [](const CollisionCheck& c) { return c.contacts > 0; };
+  try {
+    grow(plan, engine, CollisionSettings{}, cb);
+  } catch (const CollisionPaused& p) {
+    return p.snapshot.state.size();
+  }
+  ADD_FAILURE() << "the growth was not stopped";
+  return 0;
+}
+
+// A snapshot's state is raw bytes in this build's layout, and a collision
+// file names that layout by io::collision_state_format, so that a file of
+// another layout is left alone rather than misread. The state's size for
+// three fixed collisions -- monomers under the kinetic law, under the spring
+// law (stretches per pair), welded fragments (rigid bodies) -- is pinned
+// here per format: a change of what Engine, SettleCriterion or their parts
+// save changes a size, and then this test fails until the format is raised
+// and the new sizes entered for it.
+TEST(CollisionSnapshot, ItsLayoutChangesOnlyWithTheStateFormat) {
+  GrowthPlan monomers = make_plan(2, 1, std::nullopt);
+  monomers.seed = 5;
+  const FragmentLibrary lib = make_library(2, 4, 21, GrowthMode::sticking);
+  GrowthPlan welded = make_plan(8, 4, std::nullopt);
+  welded.seed = 5;
+  welded.library = &lib;
+  welded.weld = true;
+  const std::vector<std::size_t> sizes = {first_snapshot_size(monomers, config(SlidingLaw::kinetic)),
+                                          first_snapshot_size(monomers, config(SlidingLaw::spring)),
+                                          first_snapshot_size(welded, config(SlidingLaw::kinetic))};
+  // io::collision_state_format -> the three sizes [bytes]
+  const std::map<int, std::vector<std::size_t>> pinned = {{1, {783, 815, 3115}}};
+  const auto it = pinned.find(io::collision_state_format);
+  ASSERT_NE(it, pinned.end()) << "enter the sizes of state format " << io::collision_state_format << " here: "
+                              << sizes[0] << ", " << sizes[1] << ", " << sizes[2];
+  EXPECT_EQ(sizes, it->second) << "the layout of the collision state changed (sizes now " << sizes[0] << ", "
+                               << sizes[1] << ", " << sizes[2]
+                               << "): raise io::collision_state_format (io/collision_snapshot_file.hpp) and enter "
+                                  "the new sizes for it here";
 }
 
 TEST(CollisionSnapshot, ASnapshotOfAnotherCollisionIsRefused) {
