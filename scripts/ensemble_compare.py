@@ -20,7 +20,9 @@ grows nothing.
 
 Used for the validation studies of the settle criterion (settle vs fixed
 duration) and of the time-step factor c. Finished runs are kept, so an
-interrupted study resumes; runs go `--jobs` at a time. A variant can instead
+interrupted study resumes; runs go `--jobs` at a time. `--stop-at SECONDS` ends
+the study at a time (a batch job's limit): the runs stop inside their
+collisions, keeping them, and the same command goes on from there. A variant can instead
 be read from aggregates grown elsewhere (`--a-files` / `--b-files`, a path
 pattern with {seed}, e.g. the fixed-duration aggregates of
 bench/settle_study, or the runs of an earlier comparison); those must exist.
@@ -43,6 +45,7 @@ import os
 import shlex
 import subprocess
 import sys
+import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
@@ -99,7 +102,10 @@ def compare(xa, xb, rng):
             "ks_d": d, "ks_p": p}
 
 
-def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow=True):
+def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow=True, deadline=None):
+    """The aggregate of one variant and seed: found, or grown (resumed if a run of it stopped). None: not grown
+    to the end, because the deadline (time.monotonic(), --stop-at) passed before it started or stopped it (its
+    checkpoint and collision in progress kept)."""
     if patterns:
         tried = [pat.format(seed=seed) for pat in patterns]
         path = next((t for t in tried if os.path.exists(t + ".json")), None)
@@ -121,7 +127,16 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow
     cmd = [binary, "grow", "--N", str(n), "--M", str(m), "--seed", str(seed), "--out", path, "--quiet", "--resume"]
     for o in overrides:
         cmd += ["--set", o]
-    subprocess.run(cmd, check=True)
+    if deadline is not None:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            return None
+        cmd += ["--stop-at", f"{left:.3f}"]
+    rc = subprocess.run(cmd).returncode
+    if rc == 3:  # stopped at --stop-at or by a signal, inside a collision if need be: --resume goes on
+        return None
+    if rc != 0:
+        sys.exit(f"ensemble_compare: dustagg grow failed (exit status {rc}): {shlex.join(cmd)}")
     return path
 
 
@@ -146,18 +161,32 @@ def main():
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", required=True, help="directory for the runs and the report (report.md)")
     ap.add_argument("--binary", default=os.path.join(os.path.dirname(__file__), "..", "build", "release", "dustagg"))
+    ap.add_argument("--stop-at", type=float, metavar="SECONDS",
+                    help="stop at SECONDS of this script's wall time (a batch job's limit less a margin): each "
+                         "dustagg grow is given --stop-at with the time left, and stops inside its collision keeping "
+                         "it; no run starts after that. The script then exits with status 3 and writes no report; "
+                         "the same command goes on where every run stopped")
     ap.add_argument("--report-only", action="store_true",
                     help="rewrite the report from the runs there; grow nothing (a missing run is an error)")
     args = ap.parse_args()
     if args.seeds < 2:
         ap.error(f"--seeds {args.seeds}: at least 2 (a standard error needs two aggregates per variant)")
+    if args.stop_at is not None and args.stop_at < 0:
+        ap.error(f"--stop-at {args.stop_at}: must be seconds >= 0")
+    deadline = None if args.stop_at is None else time.monotonic() + args.stop_at
     os.makedirs(args.out, exist_ok=True)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(v, o, s) for s in seeds for v, o in (("A", args.a), ("B", args.b))]
     files = {"A": args.a_files, "B": args.b_files}
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
         paths = list(pool.map(lambda t: run_one(args.binary, args.out, t[0], t[1], args.N, args.M, t[2], files[t[0]],
-                                                not args.report_only), jobs))
+                                                not args.report_only, deadline), jobs))
+    if None in paths:
+        left = sum(p is None for p in paths)
+        print(f"ensemble_compare: stopped (--stop-at {args.stop_at:g} s or a signal) with {left} of {len(paths)} "
+              "aggregates not grown to the end (their checkpoints kept); run the same command again to go on",
+              file=sys.stderr)
+        sys.exit(3)
     data = {"A": [], "B": []}
     cost = {"A": [0.0, 0], "B": [0.0, 0]}
     for (v, _, _), p in zip(jobs, paths):

@@ -134,6 +134,35 @@ class EnsembleCompareRun(unittest.TestCase):
         with open(os.path.join(self.dir.name, "report.md")) as f:
             self.assertEqual(f.read(), report)
 
+    def test_stop_at_stops_and_the_same_command_goes_on(self):
+        variants = ("--seeds", "2", "--a", "growth.T=1000", "--b", "growth.T=500")
+        # no time left: nothing starts, status 3, no report
+        r = self.run_script(*variants, "--stop-at", "0")
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertIn("stopped (--stop-at 0 s or a signal) with 4 of 4 aggregates not grown", r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "report.md")))
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")))
+        # 0.05 s: the first run stops inside its first collisions (N = 3 takes ~0.2 s), keeping the collision
+        r = self.run_script(*variants, "--stop-at", "0.05")
+        self.assertEqual(r.returncode, 3, r.stderr)
+        self.assertTrue(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial.collision")), r.stderr)
+        # with time enough, the runs get the time left as their --stop-at and finish, the stopped one going on from
+        # where it stopped: the report is that of a run without a limit
+        r = self.run_script(*variants, "--stop-at", "600")
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(self.dir.name, "report.md")) as f:
+            limited = [line for line in f if line.startswith("| ")]
+        with tempfile.TemporaryDirectory() as other:
+            r = subprocess.run([sys.executable, os.path.join(scripts_support.SCRIPTS, "ensemble_compare.py"),
+                                "--binary", scripts_support.BINARY, "--N", "3", "--jobs", "1", "--out", other,
+                                *variants], capture_output=True, text=True)
+            self.assertEqual(r.returncode, 0, r.stderr)
+            with open(os.path.join(other, "report.md")) as f:
+                self.assertEqual([line for line in f if line.startswith("| ")], limited)
+        r = self.run_script(*variants, "--stop-at", "-1")
+        self.assertEqual(r.returncode, 2)
+        self.assertIn("--stop-at -1.0: must be seconds >= 0", r.stderr)
+
     def test_one_seed_is_refused(self):
         r = self.run_script("--seeds", "1")
         self.assertEqual(r.returncode, 2)
