@@ -308,11 +308,12 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     }
   }
 
-  const std::size_t first_record = resume ? resume->records.size() : 0;  // collisions before this run (ETA)
-  // The pace and the estimates count the collisions that ran wholly in this
-  // run: a collision gone on with from a stopped run is left out, with its wall time.
-  const std::size_t timed_from = first_record + (going_on ? 1 : 0);
-  double untimed_wall = 0.0;  // wall time of this run spent on it
+  // What this run does of the growth (the pace, the estimates): the
+  // collisions after the checkpoint, less the steps of a collision gone on
+  // with that the stopped run had done (all of its attempts so far)
+  const RunPart this_run(resume ? resume->records.size() : 0,
+                         going_on ? static_cast<double>(going_on->snapshot.record.steps + going_on->snapshot.steps)
+                                  : 0.0);
   // the checkpoint on disk is whole, so the next one may keep it as the previous one
   bool checkpoint_whole = !cp || cp->path != io::previous_checkpoint(partial);
   if (extending) {
@@ -347,8 +348,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   GrowthCallbacks cb;
   cb.on_stage = [&](const GrowthState& st) {
     const double wall = std::chrono::duration<double>(clock::now() - t0).count();
-    if (going_on && st.records.size() == first_record + 1) untimed_wall = wall;  // the collision gone on with ended
-    pace = seconds_per_particle_step(st.records, timed_from, plan.M, wall - untimed_wall);
+    pace = seconds_per_particle_step(st.records, this_run, plan.M, wall);
     checkpointed = st.projectiles_used;
     weighed = false;
     last_save = clock::now();
@@ -363,7 +363,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       stage_print = checkpoint_fingerprint(st.aggregate);
     }
     io::remove_collision_snapshot(in_progress);  // of a collision now done (or of another run)
-    if (st.records.size() <= first_record) return;  // no collision of this run yet
+    if (st.records.size() <= this_run.first) return;  // no collision of this run yet
     if (!opt.quiet) {
       const CollisionRecord& r = st.records.back();
       if (plan.mode == GrowthMode::sticking) {
@@ -372,16 +372,12 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       } else {
         // only collisions take steps; with the settle criterion also the
         // time left if the collisions to come all ran to the cap
-        // (none yet after a collision gone on with: this run did not time it whole)
-        std::string eta = "eta after the next collision";
-        if (st.records.size() > timed_from) {
-          eta = "eta " + readable_duration(remaining_seconds(st.records, timed_from, plan.M, plan.C, wall - untimed_wall));
-          if (!g.collision.fixed_duration)
-            eta += " (" +
-                   readable_duration(remaining_seconds_at_cap(st.records, timed_from, plan.M, plan.C,
-                                                              wall - untimed_wall, g.collision.max_time)) +
-                   " at the cap)";
-        }
+        std::string eta = "eta " + readable_duration(remaining_seconds(st.records, this_run, plan.M, plan.C, wall));
+        if (!g.collision.fixed_duration)
+          eta += " (" +
+                 readable_duration(
+                     remaining_seconds_at_cap(st.records, this_run, plan.M, plan.C, wall, g.collision.max_time)) +
+                 " at the cap)";
         std::fprintf(stderr,
                      "%s %u/%u N=%zu v=%.3g cm/s t=%.4g s steps=%llu %s retries=%u contacts=%u wall %.1f s %s\n",
                      opt.label.c_str(), r.index, plan.C - 1, st.aggregate.size(), r.speed, r.simulated_time,

@@ -12,6 +12,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -64,7 +65,16 @@ TEST(CliStopInside, StopAtStopsInsideACollisionAndResumesToTheSameFile) {
   }
   r = run_dustagg("grow --N 6 --seed 11 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
-  EXPECT_NE(r.out.find("eta after the next collision"), std::string::npos) << r.out;  // collision 1 was not timed whole
+  {
+    // collision 1, gone on with, counts in this run's pace with the steps this run did of it: an estimate at
+    // once (at the cap: not 0, which is what no pace gives)
+    const std::size_t at = r.out.find("[grow seed 11] 1/5 N=2 ");
+    ASSERT_NE(at, std::string::npos) << r.out;
+    const std::string line = r.out.substr(at, r.out.find('\n', at) - at);
+    EXPECT_TRUE(std::regex_search(line, std::regex(R"(eta [0-9.]+ (s|min|h|d) \([1-9][0-9.]* (s|min|h|d) at the cap\))")))
+        << line;
+  }
+
   EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped inside a collision and resumed differs from the unbroken run";
   EXPECT_EQ(read_json(out + ".json")["collisions"], read_json(ref + ".json")["collisions"]);
   EXPECT_FALSE(fs::exists(collision)) << "collision in progress left behind";

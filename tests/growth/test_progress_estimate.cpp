@@ -35,6 +35,10 @@ TEST(ProgressEstimate, PaceIsThisRunsAndStepsAreTheLastWindowsOfTheWholeGrowth) 
   // spheres 7 ... 10 = 34: 7000 * 34 / 1e5 = 2.38 s
   const auto r = records({1000, 1000, 1000, 1000, 31000});
   EXPECT_NEAR(remaining_seconds(r, 4, 1, 10, 1.86, 5), 2.38, 1e-12);
+  // the same pace from a run that went on with collision 5 after 11000 of
+  // its steps: 20000 steps of 6 spheres in 1.2 s; the steps to come are the
+  // whole collisions' (31000 for collision 5), so the same estimate
+  EXPECT_NEAR(remaining_seconds(r, RunPart(4, 11000), 1, 10, 1.2, 5), 2.38, 1e-12);
   // window 1: this run's collision alone sets the steps, 31000 * 34 / 1e5
   EXPECT_NEAR(remaining_seconds(r, 4, 1, 10, 1.86, 1), 10.54, 1e-12);
   // a window longer than the growth takes every collision
@@ -82,6 +86,11 @@ TEST(ProgressEstimate, PaceIsThisRunsWallTimePerParticleStep) {
   EXPECT_NEAR(seconds_per_particle_step(r, 0, 5, 0.9), 2e-5, 1e-16);
   // a run that did collision 3 alone (4000 particle-steps) in 0.4 s
   EXPECT_NEAR(seconds_per_particle_step(r, 2, 1, 0.4), 1e-4, 1e-16);
+  // a run that went on with collision 3 after 600 of its 1000 steps: 400
+  // steps of 4 spheres in 0.16 s
+  EXPECT_NEAR(seconds_per_particle_step(r, RunPart(2, 600), 1, 0.16), 1e-4, 1e-16);
+  // and collisions 2 and 3 after 250 steps of 2: 750 * 3 + 1000 * 4 = 6250 in 0.625 s
+  EXPECT_NEAR(seconds_per_particle_step(r, RunPart(1, 250), 1, 0.625), 1e-4, 1e-16);
   // nothing to go on before this run's first collision, or without time
   EXPECT_EQ(seconds_per_particle_step(r, 3, 1, 0.9), 0.0);
   EXPECT_EQ(seconds_per_particle_step(r, 0, 1, 0.0), 0.0);
