@@ -5,6 +5,7 @@
 // PATH.partial.prev + .json, for a crash that tears it), resume from it, continue a
 // smaller growth of the same configuration (--extend), and the final
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
+// (Reading what a run starts from: growth_sources.hpp.)
 //
 // A growth stopped inside a collision (--stop-at, SIGTERM, SIGINT) also keeps
 // the collision in progress, PATH.partial.collision + .json
