@@ -6,11 +6,11 @@
 // second of wall time, is this run's own (a resumed run may sit on another
 // machine or share it differently); the steps per collision still to come
 // are the mean over the last `window` collisions of the whole growth, a
-// resumed one's earlier collisions included (and a collision it went on with
-// from a stop inside it counts in the pace with the steps this run did of it). Steps per collision are heavy
-// tailed (a few run to the cap), so one such collision moves the estimate by
-// about 1/window of itself instead of setting it, as it would if only this
-// run's few collisions counted. A second estimate, for long growths, takes
+// resumed one's earlier collisions included (a collision it went on with
+// from a stop inside it counts in the pace with the steps this run did of
+// it). Steps per collision are heavy tailed (a few run to the cap), so one
+// such collision moves the estimate by about 1/window of itself instead of
+// setting it, as it would if only this run's few collisions counted. A second estimate, for long growths, takes
 // the steps of each collision to come to be the cap's (remaining_seconds_at_cap).
 // --stop-before weighs a collision's own steps to the cap, known once it has
 // started, at seconds_per_particle_step (growth_run.cpp).
