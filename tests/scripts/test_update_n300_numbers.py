@@ -10,7 +10,7 @@
 - A finished seed 2 (its text is not written yet) stops it with a message that says so, before any file is written.
 
 The copy is of the working tree. While a growth runs, its checkpoint can be a collision ahead of its pieces file;
-the docs are then not yet written for it, and the fixed-point test is skipped."""
+the docs are then not yet written for it, and the two fixed-point tests are skipped."""
 import os
 import difflib
 import json
@@ -76,10 +76,13 @@ class UpdateN300Numbers(unittest.TestCase):
         return subprocess.run([sys.executable, "scripts/growth_pieces.py", path],
                               cwd=self.root, capture_output=True, text=True, check=True).stdout
 
-    def test_the_docs_are_its_fixed_point(self):
+    def skip_while_a_growth_runs(self):
         for k in (1, 2):
             if "past the last piece" in self.pieces(k):
                 self.skipTest(f"seed {k}'s checkpoint is past its pieces file (a growth is running)")
+
+    def test_the_docs_are_its_fixed_point(self):
+        self.skip_while_a_growth_runs()
         before = {p: read(self.root, p) for p in DOCS}
         r = self.update()
         self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
@@ -133,6 +136,7 @@ class UpdateN300Numbers(unittest.TestCase):
             self.assertEqual(read(self.root, p), before[p], f"{p} was written")
 
     def test_a_finished_seed_1_is_written_as_finished(self):
+        self.skip_while_a_growth_runs()  # (its second run would not be the first's fixed point)
         if os.path.exists(os.path.join(self.root, f"{K}/N300_seed1.txt.partial")):
             self.finish(1)
         m = re.search(r"Finished at N = (\d+): (\d+) s of CPU \(([\d.]+) days\)", self.pieces(1))
