@@ -22,7 +22,8 @@ Used for the validation studies of the settle criterion (settle vs fixed
 duration) and of the time-step factor c. Finished runs are kept, so an
 interrupted study resumes; runs go `--jobs` at a time. `--stop-at SECONDS` ends
 the study at a time (a batch job's limit): the runs stop inside their
-collisions, keeping them, and the same command goes on from there. A variant can instead
+collisions, keeping them, and the same command goes on from there. A run
+stopped otherwise (SIGTERM to it) also ends the study: no run starts after it. A variant can instead
 be read from aggregates grown elsewhere (`--a-files` / `--b-files`, a path
 pattern with {seed}, e.g. the fixed-duration aggregates of
 bench/settle_study, or the runs of an earlier comparison); those must exist.
@@ -45,6 +46,7 @@ import os
 import shlex
 import subprocess
 import sys
+import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
@@ -102,10 +104,13 @@ def compare(xa, xb, rng):
             "ks_d": d, "ks_p": p}
 
 
+STOPPED = threading.Event()  # a run was stopped (--stop-at, or a signal to it): no new run starts
+
+
 def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow=True, deadline=None):
     """The aggregate of one variant and seed: found, or grown (resumed if a run of it stopped). None: not grown
-    to the end, because the deadline (time.monotonic(), --stop-at) passed before it started or stopped it (its
-    checkpoint and collision in progress kept)."""
+    to the end, because the deadline (time.monotonic(), --stop-at) passed before it started, or it or another run
+    was stopped (by the deadline or a signal; its checkpoint and collision in progress kept)."""
     if patterns:
         tried = [pat.format(seed=seed) for pat in patterns]
         path = next((t for t in tried if os.path.exists(t + ".json")), None)
@@ -127,6 +132,8 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow
     cmd = [binary, "grow", "--N", str(n), "--M", str(m), "--seed", str(seed), "--out", path, "--quiet", "--resume"]
     for o in overrides:
         cmd += ["--set", o]
+    if STOPPED.is_set():
+        return None
     if deadline is not None:
         left = deadline - time.monotonic()
         if left <= 0:
@@ -134,6 +141,7 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow
         cmd += ["--stop-at", f"{left:.3f}"]
     rc = subprocess.run(cmd).returncode
     if rc == 3:  # stopped at --stop-at or by a signal, inside a collision if need be: --resume goes on
+        STOPPED.set()
         return None
     if rc != 0:
         sys.exit(f"ensemble_compare: dustagg grow failed (exit status {rc}): {shlex.join(cmd)}")
@@ -183,7 +191,8 @@ def main():
                                                 not args.report_only, deadline), jobs))
     if None in paths:
         left = sum(p is None for p in paths)
-        print(f"ensemble_compare: stopped (--stop-at {args.stop_at:g} s or a signal) with {left} of {len(paths)} "
+        why = "a signal" if args.stop_at is None else f"--stop-at {args.stop_at:g} s or a signal"
+        print(f"ensemble_compare: stopped ({why}) with {left} of {len(paths)} "
               "aggregates not grown to the end (their checkpoints kept); run the same command again to go on",
               file=sys.stderr)
         sys.exit(3)

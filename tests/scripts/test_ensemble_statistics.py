@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -142,10 +143,12 @@ class EnsembleCompareRun(unittest.TestCase):
         self.assertIn("stopped (--stop-at 0 s or a signal) with 4 of 4 aggregates not grown", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "report.md")))
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")))
-        # 0.05 s: the first run stops inside its first collisions (N = 3 takes ~0.2 s), keeping the collision
+        # 0.05 s: the first run stops inside its first collisions (N = 3 takes ~0.2 s), keeping the collision,
+        # and no other run starts
         r = self.run_script(*variants, "--stop-at", "0.05")
         self.assertEqual(r.returncode, 3, r.stderr)
         self.assertTrue(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial.collision")), r.stderr)
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")))
         # with time enough, the runs get the time left as their --stop-at and finish, the stopped one going on from
         # where it stopped: the report is that of a run without a limit
         r = self.run_script(*variants, "--stop-at", "600")
@@ -162,6 +165,22 @@ class EnsembleCompareRun(unittest.TestCase):
         r = self.run_script(*variants, "--stop-at", "-1")
         self.assertEqual(r.returncode, 2)
         self.assertIn("--stop-at -1.0: must be seconds >= 0", r.stderr)
+
+    def test_a_run_stopped_by_a_signal_ends_the_study(self):
+        # SIGTERM to one dustagg grow (not to the script): it stops inside its collision, and no other run starts
+        proc = subprocess.Popen([sys.executable, os.path.join(scripts_support.SCRIPTS, "ensemble_compare.py"),
+                                 "--binary", scripts_support.BINARY, "--N", "12", "--jobs", "1", "--seeds", "2",
+                                 "--out", self.dir.name], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        first = os.path.join(self.dir.name, "A_seed001.txt")
+        deadline = time.monotonic() + 60
+        while not os.path.exists(first + ".partial") and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        subprocess.run(["pkill", "-TERM", "-f", f"out {first} "])
+        out, err = proc.communicate(timeout=120)
+        self.assertEqual(proc.returncode, 3, err)
+        self.assertIn("ensemble_compare: stopped (a signal) with 4 of 4 aggregates not grown", err)
+        self.assertTrue(os.path.exists(first + ".partial"), err)
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")), err)
 
     def test_one_seed_is_refused(self):
         r = self.run_script("--seeds", "1")
