@@ -13,7 +13,8 @@ data, the mean of the last 30 collisions known). With a run's throughput P
 (particle-steps per CPU second, from its sidecar) and radii drawn from the
 lognormal (SPEC 1) the script gives
   - per growth given: its CPU time; the model's CPU time for its own radii
-    (a check of the pooling); for a partial one the expected CPU time to --N
+    (a check of the pooling; printed as a ratio, and in s for a finished
+    one); for a partial one the expected CPU time to --N
     given the radii it has drawn so far; and where its radii rank (the
     percentile of the model's cost among random radii over its collisions);
   - for a random seed: mean and 10/50/90th percentiles of the CPU time to
@@ -104,7 +105,7 @@ def main():
     print(f"# q(k) from {len(runs)} growths (collisions 1-{known[-1]}); past that {tail:.3g} s; "
           f"s = c dmax / sqrt(kappa) = {s:.5g}")
     print("# growth  size  CPU[s]  P[p-steps/s]  model/CPU  radii percentile  "
-          "[expected CPU to N [s] (days)]")
+          "CPU to N [s] (days): expected for a partial growth, the model's for a finished one")
     for f, meta, r in runs:
         steps = sum(c["steps"] * (c["index"] + 1) for c in meta["collisions"])
         p = steps / meta["cpu_time_s"]
@@ -120,6 +121,8 @@ def main():
             rest = (work(r_all) - own) / p
             total = meta["cpu_time_s"] + rest.mean()
             line += f"  {total:.0f}  ({total / 86400:.2f})"
+        else:  # the model's own cost for this growth's radii (model/CPU times its CPU, unrounded)
+            line += f"  {own / p:.0f}  ({own / p / 86400:.2f})"
         print(line)
     p_pool = float(np.mean(throughputs))
     cost = work(radii) / p_pool

@@ -108,11 +108,12 @@ qv = float(re.search(r'past that ([\d.e+-]+) s', cm).group(1))
 V['q'] = f"{qv:.2e}".replace('e-04', 'e-4')
 rows = {}
 for l in cm.splitlines():
-    # a finished growth has no expected cost to N: the model's for its own radii is model/CPU times its CPU
+    # a finished growth's last column is the model's cost for its own radii
     m = re.match(r'\S*N300_seed(\d)\.txt(?:\.partial)?\s+\d+\s+(\d+)\s+\S+\s+([\d.]+)\s+(\d+)%(?:\s+\d+\s+\(([\d.]+)\))?', l)
     if m:
         k, cpu, ratio, pct, model = m.groups()
-        rows[int(k)] = ratio, pct, model or f"{float(ratio) * int(cpu) / 86400:.2f}"
+        assert model, f"no model cost in the cost model's line of seed {k}"
+        rows[int(k)] = ratio, pct, model
 V['ratio1'], V['pct1'], V['model1'] = rows[1]
 V['ratio2'], V['pct2'], V['model2'] = rows[2]
 m = re.search(r'mean (\d+) s \(([\d.]+) days\), 10/50/90%: (\d+) / \d+ / (\d+) s', cm)

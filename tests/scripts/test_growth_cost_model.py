@@ -73,6 +73,7 @@ class GrowthCostModel(unittest.TestCase):
         row = next(line for line in out.splitlines() if line.startswith(path)).split()
         self.assertEqual(row[1:3], ["6", "100"])
         self.assertEqual(row[4], "1.000")  # model / CPU
+        self.assertEqual(row[6:8], ["100", "(0.00)"])  # finished: the model's cost for its radii, in s (days)
         # a random seed of constant radii is this growth again: 100 s, no scatter
         self.assertRegex(out, r"a random seed to N = 6 at P = .*: mean 100 s .* std/mean 0\.000")
 
