@@ -113,12 +113,18 @@ Next next_collision(std::uint32_t n, std::uint64_t seed, const EngineConfig& eng
   return x;
 }
 
+// The default engine with the given sliding law.
+EngineConfig config(SlidingLaw law) {
+  EngineConfig c;
+  c.contact.sliding_law = law;
+  return c;
+}
+
 class CollisionSnapshotLaw : public testing::TestWithParam<SlidingLaw> {};
 
 // Stopped at every check it allows (every second one: each call goes on by one check first).
 TEST_P(CollisionSnapshotLaw, StoppedAtEveryCheckItIsTheUnbrokenCollision) {
-  EngineConfig engine;
-  engine.contact.sliding_law = GetParam();
+  const EngineConfig engine = config(GetParam());
   const Next x = next_collision(6, 31, engine);
   expect_same_as_unbroken(x.state.aggregate, x.projectile, engine, CollisionSettings{}, x.plan.seed, 6, false,
                           [](std::uint64_t) { return true; }, 50);
@@ -202,8 +208,7 @@ TEST(CollisionSnapshot, AGrowthByWeldedFragmentsStoppedInsideItsCollisionsIsTheU
 // and going on from any of them (a run killed after that save) ends as the
 // unbroken collision -- with the kinetic law and the spring law's stretches.
 TEST_P(CollisionSnapshotLaw, SavedWithoutStoppingItIsTheUnbrokenCollisionAndEverySaveGoesOn) {
-  EngineConfig engine;
-  engine.contact.sliding_law = GetParam();
+  const EngineConfig engine = config(GetParam());
   const Next x = next_collision(6, 31, engine);
   const CollisionSettings settings;
   const Outcome unbroken = collide_stopping(x.state.aggregate, x.projectile, engine, settings, x.plan.seed, 6, false,
@@ -246,12 +251,6 @@ TEST_P(CollisionSnapshotLaw, SavedWithoutStoppingItIsTheUnbrokenCollisionAndEver
     EXPECT_TRUE(stores_identical(going_on, unbroken.target)) << "from the save at check " << k;
     EXPECT_TRUE(records_identical({r}, {*unbroken.record})) << "from the save at check " << k;
   }
-}
-
-EngineConfig config(SlidingLaw law) {
-  EngineConfig c;
-  c.contact.sliding_law = law;
-  return c;
 }
 
 // The size of the state stopped at the first check with a contact in the
