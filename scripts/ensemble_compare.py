@@ -152,7 +152,7 @@ def load(path):
     with open(path + ".json") as f:
         j = json.load(f)
     steps = sum(c["steps"] for c in j["collisions"])
-    return [j["metrics"][k] for k in METRICS], j["wall_time_s"], steps
+    return [j["metrics"][k] for k in METRICS], (steps, j["cpu_time_s"], j["wall_time_s"])
 
 
 def main():
@@ -197,12 +197,11 @@ def main():
               file=sys.stderr)
         sys.exit(3)
     data = {"A": [], "B": []}
-    cost = {"A": [0.0, 0], "B": [0.0, 0]}
+    cost = {"A": np.zeros(3), "B": np.zeros(3)}  # steps, CPU and wall time [s], summed over the seeds
     for (v, _, _), p in zip(jobs, paths):
-        values, wall, steps = load(p)
+        values, spent = load(p)
         data[v].append(values)
-        cost[v][0] += wall
-        cost[v][1] += steps
+        cost[v] += spent
     lines = [f"# Ensemble comparison, N = {args.N}, M = {args.M}, {args.seeds} seeds (from {args.first_seed})", "",
              f"A: `{' '.join(args.a_files or args.a) or '(defaults)'}`  ",
              f"B: `{' '.join(args.b_files or args.b) or '(defaults)'}`", "",
@@ -221,10 +220,9 @@ def main():
                   f"is known to about +-{2 * math.sqrt(0.25 / PERMUTATIONS):.3f}. z-values refer to the normal "
                   "distribution; no correction for the 5 metrics compared (at least one of 5 independent ones falls "
                   "below p = 0.05 by chance in 23% of comparisons of equal ensembles).",
-              "", f"Cost: A {cost['A'][1] / args.seeds:.3g} steps and {cost['A'][0] / args.seeds:.1f} s per aggregate; "
-                  f"B {cost['B'][1] / args.seeds:.3g} steps and {cost['B'][0] / args.seeds:.1f} s per aggregate "
-                  + ("(wall, as recorded in the files)." if args.a_files and args.b_files
-                     else f"(wall, {args.jobs} at a time).")]
+              "", "Cost per aggregate (as recorded in the files): "
+                  + "; ".join(f"{v} {c[0]:.3g} steps, {c[1]:.1f} s of CPU ({c[2]:.1f} s wall)"
+                              for v, c in ((v, cost[v] / args.seeds) for v in "AB")) + "."]
     report = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "report.md"), "w") as f:
         f.write(report)

@@ -1,6 +1,7 @@
 """The statistics of scripts/ensemble_compare.py (the validation studies' verdicts) against closed forms and
 exact enumerations, and the whole script on two tiny ensembles that must agree exactly."""
 import itertools
+import json
 import math
 import os
 import subprocess
@@ -129,6 +130,17 @@ class EnsembleCompareRun(unittest.TestCase):
             self.assertEqual(a_mean, b_mean)
             self.assertEqual([x.strip() for x in c[3:5]], ["+0.00", "+0.00"])
             self.assertEqual([x.strip() for x in c[7:9]], ["0.000", "1.000"])  # KS D and its p
+        # the cost line: each variant's steps, CPU and wall time per aggregate, from its files
+        cost = next(line for line in report.splitlines() if line.startswith("Cost per aggregate"))
+        for v in "AB":
+            runs = []
+            for seed in (1, 2, 3):
+                with open(os.path.join(self.dir.name, f"{v}_seed{seed:03d}.txt.json")) as f:
+                    runs.append(json.load(f))
+            steps = sum(c["steps"] for j in runs for c in j["collisions"]) / 3
+            cpu = sum(j["cpu_time_s"] for j in runs) / 3
+            wall = sum(j["wall_time_s"] for j in runs) / 3
+            self.assertIn(f"{v} {steps:.3g} steps, {cpu:.1f} s of CPU ({wall:.1f} s wall)", cost)
         # --report-only rewrites the same report from the runs, growing nothing
         again = self.run_script("--seeds", "3", "--a", "growth.T=1000", "--b", "growth.T=1000.0", "--report-only")
         self.assertEqual(again.returncode, 0, again.stderr)
