@@ -152,7 +152,8 @@ def load(path):
     with open(path + ".json") as f:
         j = json.load(f)
     steps = sum(c["steps"] for c in j["collisions"])
-    return [j["metrics"][k] for k in METRICS], (steps, j["cpu_time_s"], j["wall_time_s"])
+    # (files written before cpu_time_s was recorded have none: NaN)
+    return [j["metrics"][k] for k in METRICS], (steps, j.get("cpu_time_s", math.nan), j["wall_time_s"])
 
 
 def main():
@@ -221,7 +222,9 @@ def main():
                   "distribution; no correction for the 5 metrics compared (at least one of 5 independent ones falls "
                   "below p = 0.05 by chance in 23% of comparisons of equal ensembles).",
               "", "Cost per aggregate (as recorded in the files): "
-                  + "; ".join(f"{v} {c[0]:.3g} steps, {c[1]:.1f} s of CPU ({c[2]:.1f} s wall)"
+                  + "; ".join(f"{v} {c[0]:.3g} steps, "
+                              + (f"{c[1]:.1f} s of CPU" if math.isfinite(c[1]) else "CPU time not in every file")
+                              + f" ({c[2]:.1f} s wall)"
                               for v, c in ((v, cost[v] / args.seeds) for v in "AB")) + "."]
     report = "\n".join(lines) + "\n"
     with open(os.path.join(args.out, "report.md"), "w") as f:

@@ -146,6 +146,20 @@ class EnsembleCompareRun(unittest.TestCase):
         self.assertEqual(again.returncode, 0, again.stderr)
         with open(os.path.join(self.dir.name, "report.md")) as f:
             self.assertEqual(f.read(), report)
+        # a file of a build that did not record the CPU time: the line says so, the rest is unchanged (steps and
+        # wall: B's, the loop's last)
+        meta = os.path.join(self.dir.name, "B_seed002.txt.json")
+        with open(meta) as f:
+            j = json.load(f)
+        del j["cpu_time_s"]
+        with open(meta, "w") as f:
+            json.dump(j, f)
+        again = self.run_script("--seeds", "3", "--a", "growth.T=1000", "--b", "growth.T=1000.0", "--report-only")
+        self.assertEqual(again.returncode, 0, again.stderr)
+        with open(os.path.join(self.dir.name, "report.md")) as f:
+            old = f.read()
+        self.assertIn(f"B {steps:.3g} steps, CPU time not in every file ({wall:.1f} s wall).", old)
+        self.assertEqual(old.split("Cost per aggregate")[0], report.split("Cost per aggregate")[0])
 
     def test_stop_at_stops_and_the_same_command_goes_on(self):
         variants = ("--seeds", "2", "--a", "growth.T=1000", "--b", "growth.T=500")
