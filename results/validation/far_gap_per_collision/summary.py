@@ -1,0 +1,51 @@
+#!/usr/bin/python3
+"""Summary of run.sh's collisions: per pair of variants, the largest sphere displacement between their outcomes
+after the best-fit rigid motion (in r0 = 0.1 um), contacts that differ, and the settle times' ratio.
+Usage: summary.py WORKDIR > table.md  (writes WORKDIR/../per_collision.csv only if asked: --csv PATH)"""
+import argparse, json, math
+import numpy as np
+
+R0 = 1e-5  # cm
+
+
+def max_displacement(p, q):
+    """Largest |R p_i + t - q_i| over the spheres for the best-fit rotation R (Kabsch) and translation t."""
+    p, q = p - p.mean(0), q - q.mean(0)
+    u, _, vt = np.linalg.svd(p.T @ q)
+    d = np.sign(np.linalg.det(vt.T @ u.T))
+    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
+    return float(np.max(np.linalg.norm(p @ r.T - q, axis=1)))
+
+
+def load(w, v, s):
+    with open(f"{w}/{v}21_{s}.txt.json") as f:
+        c = json.load(f)["collisions"][-1]
+    return c, np.loadtxt(f"{w}/{v}21_{s}.txt")[:, :3]
+
+
+ap = argparse.ArgumentParser(description=__doc__)
+ap.add_argument("workdir")
+ap.add_argument("--csv")
+a = ap.parse_args()
+runs = {(v, s): load(a.workdir, v, s) for v in "ABC" for s in range(1, 31)}
+rows = []
+for s in range(1, 31):
+    (ca, xa), (cb, xb), (cc, xc) = (runs[(v, s)] for v in "ABC")
+    rows.append([s, ca["speed_cm_s"], ca["simulated_time_s"], cb["simulated_time_s"], cc["simulated_time_s"],
+                 ca["contacts"], cb["contacts"], cc["contacts"],
+                 max_displacement(xc, xa) / R0, max_displacement(xc, xb) / R0, max_displacement(xa, xb) / R0])
+if a.csv:
+    with open(a.csv, "w") as f:
+        f.write("seed,speed_cm_s,t_A_s,t_B_s,t_C_s,contacts_A,contacts_B,contacts_C,disp_CA_r0,disp_CB_r0,disp_AB_r0\n")
+        for r in rows:
+            f.write(",".join(f"{x:.6g}" if isinstance(x, float) else str(x) for x in r) + "\n")
+r = np.array(rows, dtype=float)
+print("| pair | displacement median [r0] | 90th pct | max | > 0.01 r0 | > 0.1 r0 | contacts differ | mean ln(t_1 / t_2) +- s.e. |")
+print("|---|---|---|---|---|---|---|---|")
+for name, i, j, col in (("C (no hold) - A (1.5, default)", 4, 2, 8), ("C (no hold) - B (0.5)", 4, 3, 9),
+                        ("A (1.5) - B (0.5)", 2, 3, 10)):
+    d = r[:, col]
+    lt = np.log(r[:, i] / r[:, j])
+    ci, cj = {2: 5, 3: 6, 4: 7}[i], {2: 5, 3: 6, 4: 7}[j]
+    print(f"| {name} | {np.median(d):.1e} | {np.percentile(d, 90):.1e} | {d.max():.1e} | {(d > 0.01).sum()} / 30 "
+          f"| {(d > 0.1).sum()} / 30 | {(r[:, ci] != r[:, cj]).sum()} / 30 | {lt.mean():+.2f} +- {lt.std(ddof=1) / math.sqrt(len(lt)):.2f} |")
