@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """Summary of run.sh's collisions: per pair of variants, the largest sphere displacement between their outcomes
-after the best-fit rigid motion (in r0 = 0.1 um), contacts that differ, and the settle times' ratio.
-Usage: summary.py WORKDIR > table.md  (writes WORKDIR/../per_collision.csv only if asked: --csv PATH)"""
+after the best-fit rigid motion (in r0 = 0.1 um), whether the number of contacts differs, and the settle times' ratio.
+The displacement is that of src/growth/rigid_motion.cpp's non_rigid_displacement (the same Kabsch fit, unweighted),
+written again here in numpy for these files; checked against a closed form at each start.
+Usage: summary.py WORKDIR [--csv PATH] > table.md"""
 import argparse, json, math
 import numpy as np
 
@@ -17,12 +19,25 @@ def max_displacement(p, q):
     return float(np.max(np.linalg.norm(p @ r.T - q, axis=1)))
 
 
+def check_max_displacement():
+    """Closed form: a rotated and shifted copy is 0 apart; moving one sphere of it by 1e-3 along an axis
+    (spheres spread over ~1) gives ~1e-3 (less a little, which the best fit takes up)."""
+    rng = np.random.default_rng(1)
+    p = rng.normal(size=(20, 3))
+    c, s = np.cos(0.7), np.sin(0.7)
+    q = p @ np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]]).T + [3.0, -1.0, 2.0]
+    assert max_displacement(p, q) < 1e-12
+    q[4] += [0.0, 0.0, 1e-3]
+    assert 0.9e-3 < max_displacement(p, q) <= 1e-3 + 1e-12
+
+
 def load(w, v, s):
     with open(f"{w}/{v}21_{s}.txt.json") as f:
         c = json.load(f)["collisions"][-1]
     return c, np.loadtxt(f"{w}/{v}21_{s}.txt")[:, :3]
 
 
+check_max_displacement()
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("workdir")
 ap.add_argument("--csv")
@@ -40,7 +55,7 @@ if a.csv:
         for r in rows:
             f.write(",".join(f"{x:.6g}" if isinstance(x, float) else str(x) for x in r) + "\n")
 r = np.array(rows, dtype=float)
-print("| pair | displacement median [r0] | 90th pct | max | > 0.01 r0 | > 0.1 r0 | contacts differ | mean ln(t_1 / t_2) +- s.e. |")
+print("| pair | displacement median [r0] | 90th pct | max | > 0.01 r0 | > 0.1 r0 | contact count differs | mean ln(t_1 / t_2) +- s.e. |")
 print("|---|---|---|---|---|---|---|---|")
 for name, i, j, col in (("C (no hold) - A (1.5, default)", 4, 2, 8), ("C (no hold) - B (0.5)", 4, 3, 9),
                         ("A (1.5) - B (0.5)", 2, 3, 10)):
