@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Summary of run.sh's collisions: per pair of variants, the largest sphere displacement between their outcomes
+"""Summary of run.sh's collisions (those in WORKDIR): per pair of variants, the largest sphere displacement between their outcomes
 after the best-fit rigid motion (in r0 = 0.1 um), whether the number of contacts differs, and the settle times' ratio.
 The displacement is that of src/growth/rigid_motion.cpp's non_rigid_displacement (the same Kabsch fit, unweighted),
 written again here in numpy for these files; checked against a closed form at each start.
 Usage: summary.py WORKDIR [--csv PATH] > table.md"""
-import argparse, json, math
+import argparse, glob, json, math, os
 import numpy as np
 
 R0 = 1e-5  # cm
@@ -31,10 +31,10 @@ def check_max_displacement():
     assert 0.9e-3 < max_displacement(p, q) <= 1e-3 + 1e-12
 
 
-def load(w, v, s):
-    with open(f"{w}/{v}21_{s}.txt.json") as f:
+def load(w, v, name):
+    with open(f"{w}/{v}_{name}.json") as f:
         c = json.load(f)["collisions"][-1]
-    return c, np.loadtxt(f"{w}/{v}21_{s}.txt")[:, :3]
+    return c, np.loadtxt(f"{w}/{v}_{name}")[:, :3]
 
 
 check_max_displacement()
@@ -42,25 +42,26 @@ ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("workdir")
 ap.add_argument("--csv")
 a = ap.parse_args()
-runs = {(v, s): load(a.workdir, v, s) for v in "ABC" for s in range(1, 31)}
+names = sorted(os.path.basename(p)[2:-5] for p in glob.glob(os.path.join(a.workdir, "A_*.txt.json")))
 rows = []
-for s in range(1, 31):
-    (ca, xa), (cb, xb), (cc, xc) = (runs[(v, s)] for v in "ABC")
-    rows.append([s, ca["speed_cm_s"], ca["simulated_time_s"], cb["simulated_time_s"], cc["simulated_time_s"],
+for name in names:
+    (ca, xa), (cb, xb), (cc, xc) = (load(a.workdir, v, name) for v in "ABC")
+    rows.append([name, ca["speed_cm_s"], ca["simulated_time_s"], cb["simulated_time_s"], cc["simulated_time_s"],
                  ca["contacts"], cb["contacts"], cc["contacts"],
                  max_displacement(xc, xa) / R0, max_displacement(xc, xb) / R0, max_displacement(xa, xb) / R0])
 if a.csv:
     with open(a.csv, "w") as f:
-        f.write("seed,speed_cm_s,t_A_s,t_B_s,t_C_s,contacts_A,contacts_B,contacts_C,disp_CA_r0,disp_CB_r0,disp_AB_r0\n")
+        f.write("target,speed_cm_s,t_A_s,t_B_s,t_C_s,contacts_A,contacts_B,contacts_C,disp_CA_r0,disp_CB_r0,disp_AB_r0\n")
         for r in rows:
             f.write(",".join(f"{x:.6g}" if isinstance(x, float) else str(x) for x in r) + "\n")
-r = np.array(rows, dtype=float)
+r = np.array([row[1:] for row in rows], dtype=float)
+n = len(rows)
 print("| pair | displacement median [r0] | 90th pct | max | > 0.01 r0 | > 0.1 r0 | contact count differs | mean ln(t_1 / t_2) +- s.e. |")
 print("|---|---|---|---|---|---|---|---|")
-for name, i, j, col in (("C (no hold) - A (1.5, default)", 4, 2, 8), ("C (no hold) - B (0.5)", 4, 3, 9),
-                        ("A (1.5) - B (0.5)", 2, 3, 10)):
+for name, i, j, col in (("C (no hold) - A (1.5, default)", 3, 1, 7), ("C (no hold) - B (0.5)", 3, 2, 8),
+                        ("A (1.5) - B (0.5)", 1, 2, 9)):
     d = r[:, col]
     lt = np.log(r[:, i] / r[:, j])
-    ci, cj = {2: 5, 3: 6, 4: 7}[i], {2: 5, 3: 6, 4: 7}[j]
-    print(f"| {name} | {np.median(d):.1e} | {np.percentile(d, 90):.1e} | {d.max():.1e} | {(d > 0.01).sum()} / 30 "
-          f"| {(d > 0.1).sum()} / 30 | {(r[:, ci] != r[:, cj]).sum()} / 30 | {lt.mean():+.2f} +- {lt.std(ddof=1) / math.sqrt(len(lt)):.2f} |")
+    ci, cj = i + 3, j + 3
+    print(f"| {name} | {np.median(d):.1e} | {np.percentile(d, 90):.1e} | {d.max():.1e} | {(d > 0.01).sum()} / {n} "
+          f"| {(d > 0.1).sum()} / {n} | {(r[:, ci] != r[:, cj]).sum()} / {n} | {lt.mean():+.2f} +- {lt.std(ddof=1) / math.sqrt(len(lt)):.2f} |")
