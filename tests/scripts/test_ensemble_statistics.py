@@ -169,11 +169,13 @@ class EnsembleCompareRun(unittest.TestCase):
         self.assertIn("stopped (--stop-at 0 s or a signal) with 4 of 4 aggregates not grown", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "report.md")))
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")))
-        # 0.05 s: the first run stops inside its first collisions (N = 3 takes ~0.2 s), keeping the collision,
-        # and no other run starts
+        # 0.05 s: the first run gets the time left as its --stop-at and stops (N = 3 takes ~0.2 s), keeping its
+        # checkpoint: inside its first collisions, or, on a loaded machine, between them (where a run stops is
+        # dustagg's, tested in test_cli_stop_inside.cpp); no other run starts
         r = self.run_script(*variants, "--stop-at", "0.05")
         self.assertEqual(r.returncode, 3, r.stderr)
-        self.assertTrue(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial.collision")), r.stderr)
+        self.assertRegex(r.stderr, r"dustagg: stopped \(--stop-at 0\.0[0-5]\d* s")  # 0.05 s less the start
+        self.assertTrue(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")), r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")))
         # with time enough, the runs get the time left as their --stop-at and finish, the stopped one going on from
         # where it stopped: the report is that of a run without a limit
