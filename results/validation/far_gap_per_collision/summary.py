@@ -43,25 +43,27 @@ ap.add_argument("workdir")
 ap.add_argument("--csv")
 a = ap.parse_args()
 names = sorted(os.path.basename(p)[2:-5] for p in glob.glob(os.path.join(a.workdir, "A_*.txt.json")))
-rows = []
+PAIRS = (("C", "A", "C (no hold) - A (1.5, default)"), ("C", "B", "C (no hold) - B (0.5)"), ("A", "B", "A (1.5) - B (0.5)"))
+rows = []  # per target: its speed, and per variant the collision's record and outcome
 for name in names:
-    (ca, xa), (cb, xb), (cc, xc) = (load(a.workdir, v, name) for v in "ABC")
-    rows.append([name, ca["speed_cm_s"], ca["simulated_time_s"], cb["simulated_time_s"], cc["simulated_time_s"],
-                 ca["contacts"], cb["contacts"], cc["contacts"],
-                 max_displacement(xc, xa) / R0, max_displacement(xc, xb) / R0, max_displacement(xa, xb) / R0])
+    out = {v: load(a.workdir, v, name) for v in "ABC"}
+    rows.append({"name": name, "speed": out["A"][0]["speed_cm_s"],
+                 "t": {v: c["simulated_time_s"] for v, (c, _) in out.items()},
+                 "contacts": {v: c["contacts"] for v, (c, _) in out.items()},
+                 "disp": {(v, w): max_displacement(out[v][1], out[w][1]) / R0 for v, w, _ in PAIRS}})
 if a.csv:
     with open(a.csv, "w") as f:
         f.write("target,speed_cm_s,t_A_s,t_B_s,t_C_s,contacts_A,contacts_B,contacts_C,disp_CA_r0,disp_CB_r0,disp_AB_r0\n")
         for r in rows:
-            f.write(",".join(f"{x:.6g}" if isinstance(x, float) else str(x) for x in r) + "\n")
-r = np.array([row[1:] for row in rows], dtype=float)
+            f.write(",".join([r["name"], f"{r['speed']:.6g}"] + [f"{r['t'][v]:.6g}" for v in "ABC"]
+                             + [str(r["contacts"][v]) for v in "ABC"]
+                             + [f"{r['disp'][(v, w)]:.6g}" for v, w, _ in PAIRS]) + "\n")
 n = len(rows)
 print("| pair | displacement median [r0] | 90th pct | max | > 0.01 r0 | > 0.1 r0 | contact count differs | mean ln(t_1 / t_2) +- s.e. |")
 print("|---|---|---|---|---|---|---|---|")
-for name, i, j, col in (("C (no hold) - A (1.5, default)", 3, 1, 7), ("C (no hold) - B (0.5)", 3, 2, 8),
-                        ("A (1.5) - B (0.5)", 1, 2, 9)):
-    d = r[:, col]
-    lt = np.log(r[:, i] / r[:, j])
-    ci, cj = i + 3, j + 3
-    print(f"| {name} | {np.median(d):.1e} | {np.percentile(d, 90):.1e} | {d.max():.1e} | {(d > 0.01).sum()} / {n} "
-          f"| {(d > 0.1).sum()} / {n} | {(r[:, ci] != r[:, cj]).sum()} / {n} | {lt.mean():+.2f} +- {lt.std(ddof=1) / math.sqrt(len(lt)):.2f} |")
+for v, w, label in PAIRS:
+    d = np.array([r["disp"][(v, w)] for r in rows])
+    lt = np.array([math.log(r["t"][v] / r["t"][w]) for r in rows])
+    differ = sum(r["contacts"][v] != r["contacts"][w] for r in rows)
+    print(f"| {label} | {np.median(d):.1e} | {np.percentile(d, 90):.1e} | {d.max():.1e} | {(d > 0.01).sum()} / {n} "
+          f"| {(d > 0.1).sum()} / {n} | {differ} / {n} | {lt.mean():+.2f} +- {lt.std(ddof=1) / math.sqrt(n):.2f} |")
