@@ -35,6 +35,7 @@ SphereStore make(int kind, std::size_t n) {
 void time_steps(benchmark::State& state, SphereStore& s, const EngineConfig& cfg) {
   const std::size_t n = s.size();
   Engine e(s, resolve(cfg, s, 6.1));
+  const double contacts = e.contacts();  // the starting state's (the constructor evaluates its forces)
   const std::uint64_t chunk = 100;
   for (auto _ : state) e.run(chunk);
   const double ps = static_cast<double>(state.iterations() * chunk * n);
@@ -42,7 +43,7 @@ void time_steps(benchmark::State& state, SphereStore& s, const EngineConfig& cfg
   state.counters["ns_per_particle_step"] =
       benchmark::Counter(ps, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
   state.counters["N"] = static_cast<double>(n);
-  state.counters["contacts"] = e.contacts();
+  state.counters["contacts"] = contacts;  // not the last chunk's: that would depend on the iteration count
   state.counters["far_refresh_per_step"] =
       static_cast<double>(e.far_refreshes()) / static_cast<double>(state.iterations() * chunk);
 }
