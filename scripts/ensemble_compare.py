@@ -14,7 +14,9 @@ fixes a growth's first random draws, so the report also gives the
 difference paired by seed (mean of the per-seed differences over its
 standard error) with its sign-flip permutation p-value, and the correlation
 r of A and B across seeds: where r > 0 the paired test is the more
-sensitive. The permutations use a fixed random stream, so a report is
+sensitive. It also gives the ratio of the spreads, s_B / s_A, with a
+permutation p-value of the Brown-Forsythe statistic, since the KS test is
+weak against a difference of spread alone. The permutations use a fixed random stream, so a report is
 reproducible; `--report-only` rewrites a report from existing runs and
 grows nothing.
 
@@ -88,20 +90,39 @@ def sign_flip_p(diff, rng, n_perm=PERMUTATIONS):
     return hits / (n_perm + 1)
 
 
-def compare(xa, xb, rng):
+def spread_permutation(a, b, rng, n_perm=PERMUTATIONS):
+    """Do A and B differ in spread? The ratio of their sample standard deviations s_B / s_A, and the two-sided
+    permutation p-value of the Brown-Forsythe statistic: the difference of the mean absolute deviations from each
+    ensemble's own median, with those deviations relabelled at random (including the observed labels). The
+    deviations from estimated medians are not exactly exchangeable, so the p-value is approximate; the KS test
+    is weak against a difference of spread alone at 30 seeds."""
+    da, db = np.abs(a - np.median(a)), np.abs(b - np.median(b))
+    obs = abs(db.mean() - da.mean())
+    pooled = np.concatenate([da, db])
+    hits = 1
+    for _ in range(n_perm):
+        x = rng.permutation(pooled)
+        hits += abs(x[len(a):].mean() - x[:len(a)].mean()) >= obs - 1e-12 * max(obs, 1e-300)
+    sa, sb = a.std(ddof=1), b.std(ddof=1)
+    return (sb / sa if sa > 0 else (1.0 if sb == 0 else math.inf)), hits / (n_perm + 1)
+
+
+def compare(xa, xb, rng, spread_rng=None):
     """One metric's values in A and B, paired by seed (xa[i], xb[i] from seed i): the means and their standard
     errors, z of the difference of the means, z of the mean per-seed difference and its sign-flip p-value, the
-    correlation r across seeds, and the KS D with its permutation p-value."""
+    correlation r across seeds, the KS D with its permutation p-value, and the ratio of the spreads s_B / s_A with
+    its permutation p-value (spread_permutation, drawing from spread_rng, by default rng)."""
     ea, eb = xa.std(ddof=1) / math.sqrt(len(xa)), xb.std(ddof=1) / math.sqrt(len(xb))
     diff = xa - xb
     ed = diff.std(ddof=1) / math.sqrt(len(diff))
     p_paired = sign_flip_p(diff, rng) if ed > 0 else 1.0  # before the KS draws: the order of the random stream
     d, p = ks_permutation(xa, xb, rng)
+    sd_ratio, p_spread = spread_permutation(xa, xb, rng if spread_rng is None else spread_rng)
     return {"mean_a": xa.mean(), "se_a": ea, "mean_b": xb.mean(), "se_b": eb,
             "z": (xa.mean() - xb.mean()) / math.hypot(ea, eb) if math.hypot(ea, eb) > 0 else 0.0,
             "z_paired": diff.mean() / ed if ed > 0 else 0.0, "p_paired": p_paired,
             "r": float(np.corrcoef(xa, xb)[0, 1]) if xa.std() > 0 and xb.std() > 0 else 0.0,
-            "ks_d": d, "ks_p": p}
+            "ks_d": d, "ks_p": p, "sd_ratio": sd_ratio, "p_spread": p_spread}
 
 
 STOPPED = threading.Event()  # a run was stopped (--stop-at, or a signal to it): no new run starts
@@ -207,17 +228,22 @@ def main():
              f"A: `{' '.join(args.a_files or args.a) or '(defaults)'}`  ",
              f"B: `{' '.join(args.b_files or args.b) or '(defaults)'}`", "",
              f"Command: `{shlex.join(a for a in sys.argv if a != '--report-only')}`", "",
-             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | paired by seed | paired p | r | KS D | KS p |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| metric | A mean +- s.e. | B mean +- s.e. | (A - B) / s.e. | paired by seed | paired p | r | KS D | KS p "
+             "| s.d. B / A | spread p |",
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     rng = np.random.default_rng(20261220)  # the permutations: a fixed stream, so the report is reproducible
+    spread_rng = np.random.default_rng(20261224)  # the spread test's own: the other p-values are those of older reports
     a, b = np.array(data["A"]), np.array(data["B"])
     for k, name in enumerate(METRICS):
-        c = compare(a[:, k], b[:, k], rng)
+        c = compare(a[:, k], b[:, k], rng, spread_rng)
         lines.append(f"| {name} | {c['mean_a']:.4f} +- {c['se_a']:.4f} | {c['mean_b']:.4f} +- {c['se_b']:.4f} "
                      f"| {c['z']:+.2f} | {c['z_paired']:+.2f} | {c['p_paired']:.3f} | {c['r']:+.2f} | {c['ks_d']:.3f} "
-                     f"| {c['ks_p']:.3f} |")
+                     f"| {c['ks_p']:.3f} | {c['sd_ratio']:.2f} | {c['p_spread']:.3f} |")
     lines += ["", f"paired p: sign-flip permutation test of the mean per-seed difference; KS p: permutation "
-                  f"p-value of D (the pooled values relabelled); {PERMUTATIONS} random draws each, so a p-value "
+                  f"p-value of D (the pooled values relabelled); s.d. B / A: the ratio of the sample standard "
+                  "deviations, spread p: permutation p-value of the Brown-Forsythe statistic (the mean absolute "
+                  f"deviation from each ensemble's median, the deviations relabelled; approximate); {PERMUTATIONS} "
+                  "random draws each, so a p-value "
                   f"is known to about +-{2 * math.sqrt(0.25 / PERMUTATIONS):.3f}. z-values refer to the normal "
                   "distribution; no correction for the 5 metrics compared (at least one of 5 independent ones falls "
                   "below p = 0.05 by chance in 23% of comparisons of equal ensembles).",

@@ -75,6 +75,33 @@ class PermutationPValues(unittest.TestCase):
         self.assert_estimates(ec.sign_flip_p(diff, np.random.default_rng(3)), exact, ec.PERMUTATIONS)
 
 
+class SpreadPermutation(unittest.TestCase):
+    def test_against_enumeration(self):
+        a, b = np.array([0.1, 0.5, 0.4, 0.9, 0.3]), np.array([0.2, 1.9, -0.8, 1.4, 0.6, -0.3])
+        da, db = np.abs(a - np.median(a)), np.abs(b - np.median(b))
+        pooled, obs = np.concatenate([da, db]), abs(db.mean() - da.mean())
+        splits = list(itertools.combinations(range(len(pooled)), len(a)))
+        exact = sum(abs(np.delete(pooled, s).mean() - pooled[list(s)].mean()) >= obs - 1e-12 for s in splits)
+        exact /= len(splits)
+        self.assertGreater(exact, 0.005)  # neither trivial nor tiny
+        self.assertLess(exact, 0.3)
+        ratio, p = ec.spread_permutation(a, b, np.random.default_rng(6))
+        self.assertAlmostEqual(ratio, b.std(ddof=1) / a.std(ddof=1), places=14)
+        PermutationPValues.assert_estimates(self, p, exact, ec.PERMUTATIONS)
+
+    def test_a_shift_is_no_spread_and_a_wider_ensemble_is(self):
+        x = np.random.default_rng(8).normal(size=30)
+        ratio, p = ec.spread_permutation(x, x + 10.0, np.random.default_rng(9))
+        self.assertAlmostEqual(ratio, 1.0, places=12)
+        self.assertEqual(p, 1.0)  # the same deviations from the medians: every relabelling is as far
+        y = np.random.default_rng(10).normal(size=30)
+        ratio, p = ec.spread_permutation(x, 3.0 * y, np.random.default_rng(11))
+        self.assertGreater(ratio, 2.0)
+        self.assertLess(p, 0.01)
+        ratio, p = ec.spread_permutation(x, y, np.random.default_rng(12))  # equal spreads: no verdict
+        self.assertGreater(p, 0.05)
+
+
 class Compare(unittest.TestCase):
     def test_hand_computed_values(self):
         c = ec.compare(np.array([1.0, 2, 3, 4]), np.array([2.0, 2, 4, 4]), np.random.default_rng(4))
@@ -89,6 +116,18 @@ class Compare(unittest.TestCase):
         self.assertAlmostEqual(c["ks_d"], 0.25)
         # sign flips of (-1, 0, -1, 0): |mean| = 1/2 only when both -1 keep one sign: p = 2 / 4 exactly
         self.assertAlmostEqual(c["p_paired"], 0.5, delta=5 * math.sqrt(0.25 / ec.PERMUTATIONS))
+        self.assertAlmostEqual(c["sd_ratio"], math.sqrt(4 / 5))
+        # deviations from the medians (2.5 and 3): 1.5, 0.5, 0.5, 1.5 and 1, 1, 1, 1, both of mean 1: p = 1
+        self.assertEqual(c["p_spread"], 1.0)
+
+    def test_the_spread_test_draws_from_its_own_stream(self):
+        # with spread_rng, the paired and KS p-values are those drawn from rng alone, as before the spread test
+        xa, xb = np.array([0.31, 0.42, 0.35, 0.29, 0.44, 0.38]), np.array([0.36, 0.30, 0.47, 0.40, 0.33, 0.45])
+        c = ec.compare(xa, xb, np.random.default_rng(4), np.random.default_rng(99))
+        rng = np.random.default_rng(4)
+        self.assertEqual(c["p_paired"], ec.sign_flip_p(xa - xb, rng))
+        self.assertEqual(c["ks_p"], ec.ks_permutation(xa, xb, rng)[1])
+        self.assertEqual(c["p_spread"], ec.spread_permutation(xa, xb, np.random.default_rng(99))[1])
 
     def test_identical_ensembles(self):
         x = np.array([0.3, 0.35, 0.32, 0.31])
@@ -96,10 +135,8 @@ class Compare(unittest.TestCase):
         self.assertEqual((c["z"], c["z_paired"], c["p_paired"], c["ks_d"]), (0.0, 0.0, 1.0, 0.0))
         self.assertAlmostEqual(c["r"], 1.0)
         self.assertEqual(c["ks_p"], 1.0)
+        self.assertEqual((c["sd_ratio"], c["p_spread"]), (1.0, 1.0))
 
-
-if __name__ == "__main__":
-    unittest.main()
 
 
 class EnsembleCompareRun(unittest.TestCase):
@@ -130,6 +167,7 @@ class EnsembleCompareRun(unittest.TestCase):
             self.assertEqual(a_mean, b_mean)
             self.assertEqual([x.strip() for x in c[3:5]], ["+0.00", "+0.00"])
             self.assertEqual([x.strip() for x in c[7:9]], ["0.000", "1.000"])  # KS D and its p
+            self.assertEqual([x.strip() for x in c[9:11]], ["1.00", "1.000"])  # s.d. B / A and the spread p
         # the cost line: each variant's steps, CPU and wall time per aggregate, from its files
         cost = next(line for line in report.splitlines() if line.startswith("Cost per aggregate"))
         for v in "AB":
@@ -214,3 +252,7 @@ class EnsembleCompareRun(unittest.TestCase):
         r = self.run_script("--seeds", "1")
         self.assertEqual(r.returncode, 2)
         self.assertIn("--seeds 1: at least 2", r.stderr)
+
+
+if __name__ == "__main__":
+    unittest.main()
