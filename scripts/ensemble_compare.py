@@ -16,8 +16,8 @@ standard error) with its sign-flip permutation p-value, and the correlation
 r of A and B across seeds: where r > 0 the paired test is the more
 sensitive. It also gives the ratio of the spreads, s_B / s_A, with a
 permutation p-value of the Brown-Forsythe statistic, since the KS test is
-weak against a difference of spread alone. The permutations use a fixed random stream, so a report is
-reproducible; `--report-only` rewrites a report from existing runs and
+weak against a difference of spread alone. The permutations use fixed
+random streams, so a report is reproducible; `--report-only` rewrites a report from existing runs and
 grows nothing.
 
 Used for the validation studies of the settle criterion (settle vs fixed
@@ -69,16 +69,21 @@ def ks_statistic(a, b):
     return float(np.max(np.abs(cdf_a - cdf_b)))
 
 
+def relabelled_p(pooled, n_a, statistic, at_least, rng, n_perm):
+    """The fraction of random relabellings of the pooled values (including the observed one) for which
+    statistic(the first n_a, the rest) >= at_least."""
+    hits = 1
+    for _ in range(n_perm):
+        x = rng.permutation(pooled)
+        hits += statistic(x[:n_a], x[n_a:]) >= at_least
+    return hits / (n_perm + 1)
+
+
 def ks_permutation(a, b, rng, n_perm=PERMUTATIONS):
     """KS D and its permutation p-value: the fraction of random relabellings
     of the pooled values (including the observed one) with D at least as large."""
     d = ks_statistic(a, b)
-    pooled = np.concatenate([a, b])
-    hits = 1
-    for _ in range(n_perm):
-        x = rng.permutation(pooled)
-        hits += ks_statistic(x[:len(a)], x[len(a):]) >= d - 1e-12
-    return d, hits / (n_perm + 1)
+    return d, relabelled_p(np.concatenate([a, b]), len(a), ks_statistic, d - 1e-12, rng, n_perm)
 
 
 def sign_flip_p(diff, rng, n_perm=PERMUTATIONS):
@@ -98,13 +103,10 @@ def spread_permutation(a, b, rng, n_perm=PERMUTATIONS):
     is weak against a difference of spread alone at 30 seeds."""
     da, db = np.abs(a - np.median(a)), np.abs(b - np.median(b))
     obs = abs(db.mean() - da.mean())
-    pooled = np.concatenate([da, db])
-    hits = 1
-    for _ in range(n_perm):
-        x = rng.permutation(pooled)
-        hits += abs(x[len(a):].mean() - x[:len(a)].mean()) >= obs - 1e-12 * max(obs, 1e-300)
+    p = relabelled_p(np.concatenate([da, db]), len(a), lambda u, v: abs(v.mean() - u.mean()),
+                     obs - 1e-12 * max(obs, 1e-300), rng, n_perm)
     sa, sb = a.std(ddof=1), b.std(ddof=1)
-    return (sb / sa if sa > 0 else (1.0 if sb == 0 else math.inf)), hits / (n_perm + 1)
+    return (sb / sa if sa > 0 else (1.0 if sb == 0 else math.inf)), p
 
 
 def compare(xa, xb, rng, spread_rng=None):
