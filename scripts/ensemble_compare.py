@@ -25,7 +25,11 @@ duration) and of the time-step factor c. Finished runs are kept, so an
 interrupted study resumes; runs go `--jobs` at a time. `--stop-at SECONDS` ends
 the study at a time (a batch job's limit): the runs stop inside their
 collisions, keeping them, and the same command goes on from there. A run
-stopped otherwise (SIGTERM to it) also ends the study: no run starts after it. A variant can instead
+stopped otherwise (SIGTERM to it) also ends the study: no run starts after it.
+So does SIGTERM or SIGINT to this script (`kill PID`, Ctrl-C, a batch
+system's limit): the runs going stop the same way, keeping their collisions
+(reached by the signal themselves, or sent SIGTERM 5 s later if not:
+scripts/stop_forwarding.py), and the script exits with status 3. A variant can instead
 be read from aggregates grown elsewhere (`--a-files` / `--b-files`, a path
 pattern with {seed}, e.g. the fixed-duration aggregates of
 bench/settle_study, or the runs of an earlier comparison); those must exist.
@@ -46,13 +50,13 @@ import json
 import math
 import os
 import shlex
-import subprocess
 import sys
-import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+
+import stop_forwarding
 
 METRICS = ["P_abc", "P_KBM", "A", "S", "coordination"]
 
@@ -127,7 +131,7 @@ def compare(xa, xb, rng, spread_rng=None):
             "ks_d": d, "ks_p": p, "sd_ratio": sd_ratio, "p_spread": p_spread}
 
 
-STOPPED = threading.Event()  # a run was stopped (--stop-at, or a signal to it): no new run starts
+STOPPED = stop_forwarding.STOPPED  # a run was stopped (--stop-at, a signal to it or to this script): none starts
 
 
 def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow=True, deadline=None):
@@ -162,7 +166,11 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow
         if left <= 0:
             return None
         cmd += ["--stop-at", f"{left:.3f}"]
-    rc = subprocess.run(cmd).returncode
+    proc = stop_forwarding.start(cmd)
+    if proc is None:  # (a signal since the check above)
+        return None
+    rc = proc.wait()
+    stop_forwarding.finished(proc)
     if rc == 3:  # stopped at --stop-at or by a signal, inside a collision if need be: --resume goes on
         STOPPED.set()
         return None
@@ -206,6 +214,7 @@ def main():
     if args.stop_at is not None and args.stop_at < 0:
         ap.error(f"--stop-at {args.stop_at}: must be seconds >= 0")
     deadline = None if args.stop_at is None else time.monotonic() + args.stop_at
+    stop_forwarding.install()
     os.makedirs(args.out, exist_ok=True)
     seeds = range(args.first_seed, args.first_seed + args.seeds)
     jobs = [(v, o, s) for s in seeds for v, o in (("A", args.a), ("B", args.b))]

@@ -19,7 +19,10 @@ file starts with where the growth started), from which
 With `--session-log LOG` the run also appends to LOG a header line (when,
 the binary, the host, the note, N at its start and stop) and what dustagg
 grow wrote to stderr, less its minute-by-minute "in progress" lines: the
-work log of a growth run in pieces, one block per run.
+work log of a growth run in pieces, one block per run. SIGTERM or Ctrl-C to
+this script stops its dustagg grow as one to dustagg does (inside the
+collision, kept; scripts/stop_forwarding.py), with the piece recorded and
+exit status 3.
 
 Aggregates grown elsewhere (e.g. the aggregates of a fragment library, which
 are grown the same way) are summarised with `--files A.txt B.txt ...`.
@@ -37,6 +40,8 @@ import re
 import shlex
 import subprocess
 import sys
+
+import stop_forwarding
 
 
 def finished(path):
@@ -117,19 +122,20 @@ def record_session_log(log, start, end, what, lines):
         f.writelines(line for line in lines if not re.search(r" \d+/\d+ in progress( attempt \d+)?: ", line))
 
 
-def run_passing_stderr(cmd, lines):
-    """Run cmd with its stderr passed on line by line and kept in lines; its exit status."""
-    with subprocess.Popen(cmd, stderr=subprocess.PIPE, text=True, bufsize=1) as p:
-        try:
-            for line in p.stderr:
-                sys.stderr.write(line)
-                sys.stderr.flush()
-                lines.append(line)
-        except KeyboardInterrupt:  # as subprocess.run does: stop dustagg grow (its checkpoint is kept)
-            p.kill()
-            lines.extend(p.stderr)
-            raise
-    return p.returncode
+def run(cmd, lines, pass_stderr):
+    """Run cmd (a signal to this script stops it: stop_forwarding), with its stderr, if pass_stderr, passed on line
+    by line and kept in lines; its exit status, or 3 if a signal came before it started."""
+    p = stop_forwarding.start(cmd, stderr=subprocess.PIPE if pass_stderr else None, text=True, bufsize=1)
+    if p is None:
+        return 3
+    if pass_stderr:
+        for line in p.stderr:
+            sys.stderr.write(line)
+            sys.stderr.flush()
+            lines.append(line)
+    rc = p.wait()
+    stop_forwarding.finished(p)
+    return rc
 
 
 def main():
@@ -162,6 +168,7 @@ def main():
     rows = ["| N | wall [s] | wall [min] | CPU [s] | collisions | total steps | mean steps/collision "
             "| median steps/collision | ran to max_time | particle-steps/s |", "|---|---|---|---|---|---|---|---|---|---|"]
     paths = list(args.files)
+    stop_forwarding.install()
     for n in ([] if args.files else args.sizes):
         os.makedirs(args.out, exist_ok=True)
         path = os.path.join(args.out, f"N{n}_seed{args.seed}.txt")
@@ -185,8 +192,8 @@ def main():
             start = growth_state(path) or (growth_state(smaller) if smaller else None) or (1, 0.0)
             started = datetime.datetime.now(datetime.timezone.utc)
             try:
-                rc = run_passing_stderr(cmd, lines) if args.session_log else subprocess.run(cmd).returncode
-            finally:  # also on Ctrl-C: what the checkpoint holds is this run's piece
+                rc = run(cmd, lines, bool(args.session_log))
+            finally:  # also on an error here: what the checkpoint holds is this run's piece
                 end, what = growth_state(path), run_description(started, args.binary, args.piece_note)
                 record_piece(path, start, end, what)
                 if args.session_log:

@@ -4,6 +4,7 @@ import itertools
 import json
 import math
 import os
+import signal
 import subprocess
 import sys
 import tempfile
@@ -247,6 +248,40 @@ class EnsembleCompareRun(unittest.TestCase):
         self.assertIn("ensemble_compare: stopped (a signal) with 4 of 4 aggregates not grown", err)
         self.assertTrue(os.path.exists(first + ".partial"), err)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")), err)
+
+    def start_study(self, **popen):
+        """The study of N = 30 (minutes a run), started; returns it once its first run has written its checkpoint."""
+        proc = subprocess.Popen([sys.executable, os.path.join(scripts_support.SCRIPTS, "ensemble_compare.py"),
+                                 "--binary", scripts_support.BINARY, "--N", "30", "--jobs", "1", "--seeds", "2",
+                                 "--out", self.dir.name], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                                **popen)
+        first = os.path.join(self.dir.name, "A_seed001.txt")
+        deadline = time.monotonic() + 60
+        while not os.path.exists(first + ".partial") and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        return proc, first
+
+    def assert_stopped_inside_the_first_run(self, proc, first, signal_name):
+        out, err = proc.communicate(timeout=120)
+        self.assertEqual(proc.returncode, 3, err)
+        self.assertIn("ensemble_compare: stopped (a signal) with 4 of 4 aggregates not grown", err)
+        self.assertIn(f"dustagg: stopped ({signal_name})", err)  # the run stopped as it does at a signal, keeping
+        self.assertTrue(os.path.exists(first + ".partial"), err)  # its checkpoint (and collision in progress)
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")), err)
+
+    def test_sigterm_to_the_script_alone_stops_its_runs(self):
+        # `kill PID` of the script: the run it started is sent SIGTERM (5 s later) and stops inside its collision
+        proc, first = self.start_study()
+        proc.send_signal(signal.SIGTERM)
+        self.assert_stopped_inside_the_first_run(proc, first, "SIGTERM")
+
+    def test_a_signal_to_the_whole_process_group_reaches_a_run_once(self):
+        # a batch system's SIGTERM at its limit (and Ctrl-C's SIGINT in a terminal) reaches the script and its runs:
+        # a run gets that one signal, not a second SIGTERM from the script too, which would end it at once (exit
+        # status -15: a failed run)
+        proc, first = self.start_study(start_new_session=True)
+        os.killpg(proc.pid, signal.SIGTERM)
+        self.assert_stopped_inside_the_first_run(proc, first, "SIGTERM")
 
     def test_one_seed_is_refused(self):
         r = self.run_script("--seeds", "1")

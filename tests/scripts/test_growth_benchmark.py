@@ -5,9 +5,11 @@ import filecmp
 import json
 import os
 import re
+import signal
 import subprocess
 import sys
 import tempfile
+import time
 import unittest
 
 import scripts_support
@@ -93,6 +95,26 @@ class GrowthBenchmark(unittest.TestCase):
         self.assertEqual(pieces[0], ["3", f"{cpu3:.1f}", "start"])
         self.assertEqual(pieces[-1][0], "5")
         self.assertEqual(len([line for line in r.stdout.splitlines() if re.match(r"\| [35] \|", line)]), 2)
+
+    def test_sigterm_to_the_script_alone_stops_its_growth(self):
+        # `kill PID` of the script: the growth it started is sent SIGTERM (5 s later) and stops, keeping its
+        # checkpoint; the session log has the run's header and dustagg's stop line
+        proc = subprocess.Popen([sys.executable, SCRIPT, "--binary", scripts_support.BINARY, "--seed", "1", "--out",
+                                 self.out, "--sizes", "30", "--session-log", self.log],
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+        path = os.path.join(self.out, "N30_seed1.txt")
+        deadline = time.monotonic() + 60
+        while not os.path.exists(path + ".partial") and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=120)
+        self.assertEqual(proc.returncode, 3, err)
+        self.assertIn("growth_benchmark: N = 30 stopped (a time limit or a signal)", err)
+        self.assertTrue(os.path.exists(path + ".partial"), err)
+        with open(self.log) as f:
+            log = f.read()
+        self.assertRegex(log, r"# session of .*; started at N = 1, stopped at N = \d+\n")
+        self.assertIn("dustagg: stopped (SIGTERM)", log)
 
     def test_session_log_drops_exactly_the_progress_lines(self):
         # dustagg grow's own progress lines (one every 0.01 s of wall time), not a copy of their format

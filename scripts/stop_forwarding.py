@@ -1,0 +1,58 @@
+"""A signal to a study script stops the dustagg runs it started, as it stops a run started alone.
+
+dustagg grow stops at SIGTERM or SIGINT inside its collision, keeping it (exit status 3), and a second signal of the
+same kind ends it at once, losing the collision in progress. A batch system's SIGTERM at its limit, and a terminal's
+Ctrl-C, reach a script and its runs both; `kill PID` reaches the script alone, whose runs would go on without it.
+So after `install()` a SIGTERM or SIGINT to the script sets `STOPPED` (no run starts after it) and, if a run it
+started with `start()` is still going FORWARD_AFTER_S later (the signal did not reach it), sends it SIGTERM. A
+second signal to the script ends the script at once (the default action).
+
+Used by scripts/ensemble_compare.py and scripts/growth_benchmark.py.
+"""
+import signal
+import subprocess
+import threading
+
+STOPPED = threading.Event()  # a signal came (or the script's own reason to stop): no run starts after it
+FORWARD_AFTER_S = 5.0  # a run still going this long after a signal to the script is sent SIGTERM
+_running = set()  # the runs going now (start() to finished())
+_lock = threading.Lock()
+
+
+def _forward():
+    with _lock:
+        for proc in _running:
+            if proc.poll() is None:
+                proc.send_signal(signal.SIGTERM)
+
+
+def _on_signal(sig, frame):
+    STOPPED.set()
+    signal.signal(signal.SIGTERM, signal.SIG_DFL)
+    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    timer = threading.Timer(FORWARD_AFTER_S, _forward)
+    timer.daemon = True  # the script need not wait for it once its runs have stopped
+    timer.start()
+
+
+def install():
+    """Handle SIGTERM and SIGINT to this script as the module says (call from the main thread)."""
+    signal.signal(signal.SIGTERM, _on_signal)
+    signal.signal(signal.SIGINT, _on_signal)
+
+
+def start(cmd, **popen_args):
+    """subprocess.Popen(cmd, **popen_args), a run that a signal to this script stops; None (nothing started) once
+    STOPPED is set. Call finished(proc) when it has ended."""
+    with _lock:
+        if STOPPED.is_set():
+            return None
+        proc = subprocess.Popen(cmd, **popen_args)
+        _running.add(proc)
+        return proc
+
+
+def finished(proc):
+    """proc (from start()) has ended."""
+    with _lock:
+        _running.discard(proc)
