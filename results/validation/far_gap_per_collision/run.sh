@@ -5,18 +5,34 @@
 # exact at every step, C). Writes WORKDIR/{A,B,C}_NAME (NAME: the target's file name) and sidecars.
 # `--extend` refuses a file whose configuration differs from the run's, so each variant extends
 # a copy whose sidecar carries its far_gap.
-# Usage: results/validation/far_gap_per_collision/run.sh BINARY WORKDIR TARGET...
+# Resumable: a run finished is not run again (--resume), and one stopped goes on from where it
+# stopped. With STOP_AT=SECONDS in the environment every run stops, keeping its collision in
+# progress, at SECONDS of this script's wall time, and the script exits with status 3: run the
+# same command again to go on.
+# Usage: [STOP_AT=SECONDS] results/validation/far_gap_per_collision/run.sh BINARY WORKDIR TARGET...
 set -euo pipefail
 BIN=$(realpath "$1"); W=$2; shift 2
 mkdir -p "$W"
+start=$(date +%s.%N)
 for t in "$@"; do
   name=$(basename "$t")
   read -r seed n < <(/usr/bin/python3 -c "import json; j = json.load(open('$t.json')); print(j['seed'], j['N'])")
   for v in A:1.5 B:0.5 C:9; do
     var=${v%%:*}; gap=${v##*:}
+    stop=()
+    if [[ -n ${STOP_AT:-} ]]; then
+      left=$(/usr/bin/python3 -c "import time; print(f'{max($STOP_AT - (time.time() - $start), 0):.3f}')")
+      stop=(--stop-at "$left")
+    fi
     /usr/bin/python3 -c "import json; j = json.load(open('$t.json')); j['config']['engine']['far_gap'] = $gap; json.dump(j, open('$W/target_${var}_$name.json', 'w'))"
     cp "$t" "$W/target_${var}_$name"
+    rc=0
     "$BIN" grow --N $((n + 1)) --seed "$seed" --extend "$W/target_${var}_$name" --set engine.far_gap=$gap \
-        --out "$W/${var}_$name" --quiet
+        --out "$W/${var}_$name" --quiet --resume "${stop[@]}" || rc=$?
+    if [[ $rc == 3 ]]; then
+      echo "run.sh: stopped in ${var}_$name; run the same command again to go on" >&2
+      exit 3
+    fi
+    [[ $rc == 0 ]] || exit "$rc"
   done
 done
