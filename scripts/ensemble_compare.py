@@ -159,15 +159,13 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow
     cmd = [binary, "grow", "--N", str(n), "--M", str(m), "--seed", str(seed), "--out", path, "--quiet", "--resume"]
     for o in overrides:
         cmd += ["--set", o]
-    if STOPPED.is_set():
-        return None
     if deadline is not None:
         left = deadline - time.monotonic()
         if left <= 0:
             return None
         cmd += ["--stop-at", f"{left:.3f}"]
     proc = stop_forwarding.start(cmd)
-    if proc is None:  # (a signal since the check above)
+    if proc is None:  # another run was stopped, or a signal came: none starts
         return None
     rc = proc.wait()
     stop_forwarding.finished(proc)
