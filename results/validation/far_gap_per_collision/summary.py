@@ -3,8 +3,10 @@
 after the best-fit rigid motion (in r0 = 0.1 um), whether the number of contacts differs, and the settle times' ratio.
 The displacement is that of src/growth/rigid_motion.cpp's non_rigid_displacement (the same Kabsch fit, unweighted),
 written again here in numpy for these files; checked against a closed form at each start.
-Usage: summary.py WORKDIR [--csv PATH] > table.md"""
-import argparse, glob, json, math, os
+`--with-csv` adds the collisions of earlier per_collision.csv files (this script's --csv, e.g. of a workdir since
+deleted) to the table and to the --csv written.
+Usage: summary.py WORKDIR [--with-csv PATH...] [--csv PATH] > table.md"""
+import argparse, glob, json, math, os, sys
 import numpy as np
 
 R0 = 1e-5  # cm
@@ -41,6 +43,7 @@ check_max_displacement()
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("workdir")
 ap.add_argument("--csv")
+ap.add_argument("--with-csv", nargs="+", default=[])
 a = ap.parse_args()
 names = sorted(os.path.basename(p)[2:-5] for p in glob.glob(os.path.join(a.workdir, "A_*.txt.json")))
 PAIRS = (("C", "A", "C (no hold) - A (1.5, default)"), ("C", "B", "C (no hold) - B (0.5)"), ("A", "B", "A (1.5) - B (0.5)"))
@@ -51,6 +54,19 @@ for name in names:
                  "t": {v: c["simulated_time_s"] for v, (c, _) in out.items()},
                  "contacts": {v: c["contacts"] for v, (c, _) in out.items()},
                  "disp": {(v, w): max_displacement(out[v][1], out[w][1]) / R0 for v, w, _ in PAIRS}})
+earlier = []  # the --with-csv collisions, first in the table
+for path in a.with_csv:
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+        for line in f:
+            c = dict(zip(header, line.strip().split(",")))
+            earlier.append({"name": c["target"], "speed": float(c["speed_cm_s"]),
+                            "t": {v: float(c[f"t_{v}_s"]) for v in "ABC"},
+                            "contacts": {v: int(c[f"contacts_{v}"]) for v in "ABC"},
+                            "disp": {(v, w): float(c[f"disp_{v}{w}_r0"]) for v, w, _ in PAIRS}})
+rows = earlier + rows
+if not rows:
+    sys.exit(f"summary.py: no collisions in {a.workdir} (no A_*.txt.json) nor in --with-csv")
 if a.csv:
     with open(a.csv, "w") as f:
         f.write("target,speed_cm_s,t_A_s,t_B_s,t_C_s,contacts_A,contacts_B,contacts_C,disp_CA_r0,disp_CB_r0,disp_AB_r0\n")
