@@ -6,7 +6,9 @@
 - A workdir collision joins them, after the earlier rows; its three outcomes are the same spheres moved rigidly, so
   its displacements are 0.
 - The committed per_collision.csv files give back their committed table.md (and the same csv).
-- No collision at all is a clear error."""
+- No collision at all is a clear error, and so is an earlier csv whose columns are not the ones the script writes.
+- The sensitivity table of study e's N = 100 collision (compare.py, which imports this script's fit) is its committed
+  table.md."""
 import json
 import os
 import subprocess
@@ -82,6 +84,22 @@ class FarGapSummary(unittest.TestCase):
             r = summarise(d)
             self.assertNotEqual(r.returncode, 0)
             self.assertIn("no collisions in", r.stderr)
+
+    def test_other_columns_are_an_error(self):
+        with tempfile.TemporaryDirectory() as d:
+            with open(os.path.join(d, "earlier.csv"), "w") as f:
+                f.write(EARLIER.replace("disp_AB_r0", "disp_BA_r0"))
+            r = summarise(d, "--with-csv", os.path.join(d, "earlier.csv"))
+            self.assertNotEqual(r.returncode, 0)
+            self.assertIn("earlier.csv: header", r.stderr)
+            self.assertIn("disp_BA_r0", r.stderr)
+
+    def test_sensitivity_table(self):
+        folder = os.path.join(STUDY, "far_gap_per_collision_N50_N100", "sensitivity_N100_seed1")
+        r = subprocess.run([sys.executable, os.path.join(folder, "compare.py")], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        with open(os.path.join(folder, "table.md")) as f:
+            self.assertEqual(r.stdout, f.read())
 
 
 if __name__ == "__main__":

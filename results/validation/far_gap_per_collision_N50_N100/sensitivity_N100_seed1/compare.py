@@ -6,6 +6,9 @@ Usage: compare.py [FOLDER] > table.md"""
 import json, os, sys
 import numpy as np
 
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "far_gap_per_collision"))
+from summary import check_max_displacement, displacements  # noqa: E402  (study e's Kabsch fit, not a copy)
+
 R0 = 1e-5  # cm
 HERE = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.abspath(__file__))
 TARGET = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "growth_benchmark_runs", "partial",
@@ -14,15 +17,7 @@ SETTINGS = {"A": "far_gap 1.5 (default)", "B": "far_gap 0.5", "C": "far_gap 9 (n
             "E": "far_gap 0.5, far_refresh 1e-4"}
 
 
-def displacements(p, q):
-    """Per sphere |R p_i + t - q_i| for the best-fit rotation R (Kabsch) and translation t: summary.py's fit."""
-    p, q = p - p.mean(0), q - q.mean(0)
-    u, _, vt = np.linalg.svd(p.T @ q)
-    d = np.sign(np.linalg.det(vt.T @ u.T))
-    r = vt.T @ np.diag([1.0, 1.0, d]) @ u.T
-    return np.linalg.norm(p @ r.T - q, axis=1)
-
-
+check_max_displacement()
 with open(TARGET) as f:
     cpu0 = json.load(f)["cpu_time_s"]
 pos = {v: np.loadtxt(os.path.join(HERE, f"{v}_N100_seed1.txt"))[:, :3] for v in SETTINGS}
