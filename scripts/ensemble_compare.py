@@ -164,11 +164,9 @@ def run_one(binary, out_dir, variant, overrides, n, m, seed, patterns=None, grow
         if left <= 0:
             return None
         cmd += ["--stop-at", f"{left:.3f}"]
-    proc = stop_forwarding.start(cmd)
-    if proc is None:  # another run was stopped, or a signal came: none starts
+    rc = stop_forwarding.run(cmd)
+    if rc is None:  # another run was stopped, or a signal came: none starts
         return None
-    rc = proc.wait()
-    stop_forwarding.finished(proc)
     if rc == 3:  # stopped at --stop-at or by a signal, inside a collision if need be: --resume goes on
         STOPPED.set()
         return None

@@ -125,17 +125,12 @@ def record_session_log(log, start, end, what, lines):
 def run(cmd, lines, pass_stderr):
     """Run cmd (a signal to this script stops it: stop_forwarding), with its stderr, if pass_stderr, passed on line
     by line and kept in lines; its exit status, or 3 if a signal came before it started."""
-    p = stop_forwarding.start(cmd, stderr=subprocess.PIPE if pass_stderr else None, text=True, bufsize=1)
-    if p is None:
-        return 3
-    if pass_stderr:
-        for line in p.stderr:
-            sys.stderr.write(line)
-            sys.stderr.flush()
-            lines.append(line)
-    rc = p.wait()
-    stop_forwarding.finished(p)
-    return rc
+    def passed_on(line):
+        sys.stderr.write(line)
+        sys.stderr.flush()
+        lines.append(line)
+    rc = stop_forwarding.run(cmd, passed_on if pass_stderr else None)
+    return 3 if rc is None else rc
 
 
 def main():

@@ -4,7 +4,7 @@ dustagg grow stops at SIGTERM or SIGINT inside its collision, keeping it (exit s
 same kind ends it at once, losing the collision in progress. A batch system's SIGTERM at its limit, and a terminal's
 Ctrl-C, reach a script and its runs both; `kill PID` reaches the script alone, whose runs would go on without it.
 So after `install()` a SIGTERM or SIGINT to the script sets `STOPPED` (no run starts after it) and, if a run it
-started with `start()` is still going FORWARD_AFTER_S later (the signal did not reach it), sends it SIGTERM. A
+started with `run()` is still going FORWARD_AFTER_S later (the signal did not reach it), sends it SIGTERM. A
 second signal to the script ends the script at once (the default action).
 
 Used by scripts/ensemble_compare.py and scripts/growth_benchmark.py.
@@ -15,7 +15,7 @@ import threading
 
 STOPPED = threading.Event()  # a signal came (or the script's own reason to stop): no run starts after it
 FORWARD_AFTER_S = 5.0  # a run still going this long after a signal to the script is sent SIGTERM
-_running = set()  # the runs going now (start() to finished())
+_running = set()  # the runs going now (in run())
 _lock = threading.Lock()
 
 
@@ -41,18 +41,20 @@ def install():
     signal.signal(signal.SIGINT, _on_signal)
 
 
-def start(cmd, **popen_args):
-    """subprocess.Popen(cmd, **popen_args), a run that a signal to this script stops; None (nothing started) once
-    STOPPED is set. Call finished(proc) when it has ended."""
+def run(cmd, stderr_line=None):
+    """Run cmd to its end, a run that a signal to this script stops; its exit status, or None (nothing started) once
+    STOPPED is set. With stderr_line, the run's stderr is read line by line and each line handed to it."""
+    popen_args = {"stderr": subprocess.PIPE, "text": True, "bufsize": 1} if stderr_line else {}
     with _lock:
         if STOPPED.is_set():
             return None
         proc = subprocess.Popen(cmd, **popen_args)
         _running.add(proc)
-        return proc
-
-
-def finished(proc):
-    """proc (from start()) has ended."""
-    with _lock:
-        _running.discard(proc)
+    try:
+        if stderr_line:
+            for line in proc.stderr:
+                stderr_line(line)
+        return proc.wait()
+    finally:
+        with _lock:
+            _running.discard(proc)
