@@ -28,8 +28,11 @@ Seed 1 may be in progress or finished. Once finished (its checkpoint gone,
 its finished file in its place) the numbers are written in the finished
 form: the CPU time it took, "Finished at N = 300", the model against the
 measured time, and the N = 300 section's heading and account of the runs
-(when it finished: the end of its last piece). A finished seed 2 stops
-it: that text is not written yet.
+(when it finished: the end of its last piece). Seed 2, after seed 1, the
+same: its CPU time, the N = 300 section's heading (no longer "in
+progress") and seed 2's account of its runs, and the commands that read
+its file name the finished one. A seed 2 finished while seed 1 is not
+stops it: that text is not written.
 
 The Summary's last "(DATES, seed 1 from A to B, seed 2 from C to D)" clause
 gets the new dates and ends. A new host needs, written once by hand, its
@@ -63,9 +66,9 @@ def pieces(k):
 
 
 FIN = {k: not growth(k).endswith('.partial') for k in (1, 2)}
-if FIN[2]:
-    sys.exit("update_n300_numbers: seed 2 has finished; the docs' text for a finished seed 2 is not written yet "
-             "(this script knows seed 1 in progress or finished, and seed 2 in progress)")
+if FIN[2] and not FIN[1]:
+    sys.exit("update_n300_numbers: seed 2 has finished before seed 1; the docs' text for that is not written "
+             "(this script knows seed 1 in progress or finished, and seed 2 in progress or, after seed 1, finished)")
 F = [growth(1), growth(2), f'{R}/kinetic_N100/N100_seed3.txt']
 eta = subprocess.run(['/usr/bin/python3', 'scripts/eta_backtest.py', *F, '--at', '10', '20', '30', '50', '80', '100'],
                      capture_output=True, text=True, check=True).stdout
@@ -94,16 +97,17 @@ n1, n2 = int(V['n1']), int(V['n2'])
 cm = subprocess.run(['/usr/bin/python3', 'scripts/growth_cost_model.py', '--N', '300', *F],
                     capture_output=True, text=True, check=True).stdout
 cm = (f"# scripts/growth_cost_model.py --N 300 {' '.join(F)} ({label} UTC: seed 1 {'finished at' if FIN[1] else 'at'} "
-      f"N = {n1}, seed 2 at N = {n2})\n" + cm)
+      f"N = {n1}, seed 2 {'finished at' if FIN[2] else 'at'} N = {n2})\n" + cm)
 # seed 2 with collision 137 (1722 s on the AVX2 host at 2.27e6/s) at 1.0e7/s
-d2 = json.load(open(f'{K}/N300_seed2.txt.partial.json'))
+d2 = json.load(open(growth(2) + '.json'))
 spheres = sum(c['index'] + 1 for c in d2['collisions'] if c['index'] >= 100)
 cpu_over = float([l for l in P[2].splitlines() if l.startswith('| **all pieces**')][0].split('|')[3])
 V['rate2b'] = f"{(cpu_over - 1722 * (1 - 0.227)) / spheres:.2f}"
 left2 = sum(k + 1 for k in range(n2, 300))
 V['tot2lo'] = f"{(int(V['cpu2']) - 1722 * (1 - 0.227) + float(V['rate2b']) * left2) / 86400:.2f}"
 V['tot2hi'] = V['tot2']
-V['tot2'] = f"~{V['tot2lo']}-{V['tot2hi']}"
+if not FIN[2]:  # finished, tot2 is the time it took; in progress, the two extrapolations
+    V['tot2'] = f"~{V['tot2lo']}-{V['tot2hi']}"
 qv = float(re.search(r'past that ([\d.e+-]+) s', cm).group(1))
 V['q'] = f"{qv:.2e}".replace('e-04', 'e-4')
 rows = {}
@@ -143,14 +147,18 @@ assert last, 'no host clause in the Summary'
 c = last[-1]
 s = (s[:c.start()] + f'({sessions}, seed 1 from {c.group(2)} to {n1},{c.group(3)}seed 2 from {c.group(4)} to {n2})'
      + s[c.end():])
-seed1_cpu = (f"**{V['cpu1']} s = {V['tot1']} days** (finished)" if FIN[1] else
+seed1_cpu = (f"**{V['cpu1']} s = {V['tot1']} days**{'' if FIN[2] else ' (finished)'}" if FIN[1] else
              f"{V['cpu1']} s to N = {n1}, ~{V['tot1']} days extrapolated")
-sub(r'\| 300 \| 2, [^|]*\| seed 1: .*?\|.*?\|.*?\|',
-    f"| 300 | 2, {'seed 2 ' if FIN[1] else ''}in progress | seed 1: {seed1_cpu}; seed 2: "
-    f"{V['cpu2']} s to N = {n2}, {V['tot2']} days extrapolated (model: {V['model1']} and {V['model2']} days) | "
+seed2_cpu = (f"**{V['cpu2']} s = {V['tot2']} days**" if FIN[2] else
+             f"{V['cpu2']} s to N = {n2}, {V['tot2']} days extrapolated")
+in_progress = '' if FIN[2] else f", {'seed 2 ' if FIN[1] else ''}in progress"
+sub(r'\| 300 \| 2[^|]*\| seed 1: .*?\|.*?\|.*?\|',
+    f"| 300 | 2{in_progress} | seed 1: {seed1_cpu}; seed 2: "
+    f"{seed2_cpu} (model: {V['model1']} and {V['model2']} days) | "
     f"{V['st1']} (seed 1, collisions 100-{n1-1}), {V['st2']} (seed 2, 100-{n2-1}) | {V['cap1']} of {n1-100} (seed 1, "
     f"100-{n1-1}), {V['cap2']} of {n2-100} (seed 2) |")
 sub(r'N = 300 for a random seed, 10-90% [\d.]+-[\d.]+ days;', f"N = 300 for a random seed, 10-90% {V['p10r']}-{V['p90r']} days;")
+sub(r'to [\d.]+-[\d.]+ days of one core \(both laws,', f"to {V['p10r']}-{V['p90r']} days of one core (both laws,")
 sub(r'and [\d.]+ days at\n  N = 300 for a random seed', f"and {float(V['rnd_d']):.1f} days at\n  N = 300 for a random seed")
 sub(r'\(collisions 100-\d+ of seed 1\n  here: [\d.e-]+ s of simulated time on average, \d+ of \d+ to the cap\)',
     f"(collisions 100-{n1-1} of seed 1\n  here: {V['tsim1']} s of simulated time on average, {V['cap1']} of {n1-100} to the cap)")
@@ -163,10 +171,13 @@ else:
                   f"  (the model below, which allows for one: {V['model1']} days)")
 sub(r'`scripts/growth_pieces.py`\), [\d.]+ s on average over seed 1\'s\n  collisions 100-\d+[,;] .*?\)\. Seed 2\'s collisions\n'
     r'  cost more, [\d.]+ s per sphere over 100-\d+ \([\d.]+ s with collision 137 at\n'
-    r'  the fast hosts\' 1.0e7 particle-steps/s\), ~[\d.-]+ days for its whole\n  growth \(model: [\d.]+ days\)',
+    r'  the fast hosts\' 1.0e7 particle-steps/s\), (?:~[\d.-]+ days for its whole\n  growth|and its whole growth\n'
+    r'  took [\d.]+ days) \(model: [\d.]+ days\)',
     f"`scripts/growth_pieces.py`), {V['rate1']} s on average over seed 1's\n  collisions 100-{n1-1}{seed1_rest}. Seed 2's collisions\n"
     f"  cost more, {V['rate2']} s per sphere over 100-{n2-1} ({V['rate2b']} s with collision 137 at\n"
-    f"  the fast hosts' 1.0e7 particle-steps/s), {V['tot2']} days for its whole\n  growth (model: {V['model2']} days)")
+    f"  the fast hosts' 1.0e7 particle-steps/s), "
+    + (f"and its whole growth\n  took {V['tot2']} days" if FIN[2] else f"{V['tot2']} days for its whole\n  growth")
+    + f" (model: {V['model2']} days)")
 for k in (1, 2):
     i = s.index(f"Pieces of `N300_seed{k}.txt`")
     j = s.index("\n", re.compile(r'\n(At|Finished at) N = ').search(s, i).start() + 1)
@@ -180,8 +191,15 @@ sub(r'- The (extrapolation assumes that no smaller monomer comes; the cost model
     f"which allows for one, expects {V['model1']}\n  days for this growth.")
 sub(r'its cost per sphere in motion over 100-\d+ is\n  [\d.]+ s with collision 137',
     f"its cost per sphere in motion over 100-{n2-1} is\n  {V['rate2b']} s with collision 137")
-sub(r'The cost model expects [\d.]+ days\n  for this growth\.', f"The cost model expects {V['model2']} days\n  for this growth.")
-if FIN[1]:
+sub(r'The cost model (expects [\d.]+ days\n  for this growth|gives [\d.]+ days\n  for this growth\'s radii, [\d.]+ of the '
+    r'time it took)\.',
+    f"The cost model gives {V['model2']} days\n  for this growth's radii, {float(V['ratio2']):.2f} of the time it took."
+    if FIN[2] else f"The cost model expects {V['model2']} days\n  for this growth.")
+if FIN[2]:
+    measured = f"seed 1: {V['cpu1']} s = {V['tot1']} days; seed 2: {V['cpu2']} s = {V['tot2']} days"
+    ranks = f"seed 1: {V['pct1']}%, seed 2: {V['pct2']}%"
+    ratios = f"{float(V['ratio1']):.2f}, {float(V['ratio2']):.2f}"
+elif FIN[1]:
     measured = f"seed 1: {V['cpu1']} s = {V['tot1']} days; seed 2 in progress (extrapolated per sphere: {V['tot2']} days)"
     ranks = f"seed 1: {V['pct1']}%, seed 2: {V['pct2']}% (to N = {n2})"
     ratios = f"{float(V['ratio1']):.2f}, {float(V['ratio2']):.2f} (seed 2 so far)"
@@ -194,7 +212,12 @@ sub(r'\| 300 \| (in progress \(2 seeds|seed 1: \d+ s = ).*?\n',
 # the model against the growths: in progress, or for seed 1 finished (its q(k) then cover seed 2's collisions to N = 300)
 than = lambda model, *extrapolated: 'more' if float(model) > max(map(float, extrapolated)) else (
     'less' if float(model) < min(map(float, extrapolated)) else 'within')
-if FIN[1]:
+if FIN[2]:
+    sub(r'- (Seed 1, finished, took|Seed 1 took).*?\n  \(Seed 2\'s CPU includes',
+        f"- Seed 1 took **{V['tot1']} days** and seed 2 **{V['tot2']} days**; the model gives\n"
+        f"  **{V['model1']}** and **{V['model2']} days** for their radii.\n"
+        f"  (Seed 2's CPU includes")
+elif FIN[1]:
     sub(r'- (For the two growths in progress the model expects|Seed 1, finished, took).*?\n  \(Seed 2\'s CPU includes',
         f"- Seed 1, finished, took **{V['tot1']} days**; the model gives **{V['model1']} days** for\n"
         f"  its radii. For seed 2, in progress, it expects **{V['model2']} days** in all, "
@@ -286,10 +309,18 @@ sub(r'## Summary \(\d{4}-\d\d-\d\d\)', f"## Summary ({label.split()[0]})")
 # the prose that seed 1's finish changes: the N = 300 section's heading and its account of the runs (to when, from its
 # last piece), the ETA backtest's command, seed 1's work against what 30 minutes buy, the "what is reachable" clause
 work1 = sum(c['steps'] * (c['index'] + 1) for c in json.load(open(growth(1) + '.json'))['collisions'])
+
+
+def finished_when(k):
+    """(the day, the day and time UTC) at which seed k's growth finished: the end of its last piece."""
+    m = re.match(r'(\d{4}-\d\d-\d\d) \d\d:\d\d-(?:(\d{4}-\d\d-\d\d) )?(\d\d:\d\d) UTC',
+                 read_pieces(f'{K}/N300_seed{k}.txt.pieces.tsv')[-1][2])
+    assert m, f"the last piece of seed {k} does not start with its time"
+    return m.group(2) or m.group(1), f"{m.group(2) or m.group(1)} {m.group(3)}"
+
+
 if FIN[1]:
-    m = re.match(r'(\d{4}-\d\d-\d\d) \d\d:\d\d-(?:(\d{4}-\d\d-\d\d) )?(\d\d:\d\d) UTC', read_pieces(f'{K}/N300_seed1.txt.pieces.tsv')[-1][2])
-    assert m, "the last piece of seed 1 does not start with its time"
-    day, when = m.group(2) or m.group(1), f"{m.group(2) or m.group(1)} {m.group(3)}"
+    day, when = finished_when(1)
 sub(r'\*\*The defaults to N = 300, seed 1, (in progress|finished on [\d-]+):',
     f"**The defaults to N = 300, seed 1, {f'finished on {day}' if FIN[1] else 'in progress'}:")
 sub(r'(goes|went) on from `N100_seed1.txt` there, and run again it (resumes|resumed) from its own\n'
@@ -305,9 +336,27 @@ sub(r'scripts/eta_backtest.py \$R/partial/kinetic/N300_seed1\.txt(\.partial)? \$
 sub(r'~\d+x from seed 1\'s (collisions so far|growth), [\d.]+e12 particle-steps\)',
     f"~{work1 / 1.6e10:.0f}x from seed 1's {'growth' if FIN[1] else 'collisions so far'}, {work1 / 1e12:.1f}e12 particle-steps)")
 sub(r"\(both laws, extrapolated;\nthe defaults' growth to N = 300 (is being measured, below|measured below: seed 1 finished, "
-    r"seed 2\nin progress)\)",
+    r"seed 2\nin progress|measured below: two seeds, [\d.]+ and [\d.]+\ndays)\)",
     "(both laws, extrapolated;\nthe defaults' growth to N = 300 " +
-    ("measured below: seed 1 finished, seed 2\nin progress)" if FIN[1] else "is being measured, below)"))
+    (f"measured below: two seeds, {V['tot1']} and {V['tot2']}\ndays)" if FIN[2] else
+     "measured below: seed 1 finished, seed 2\nin progress)" if FIN[1] else "is being measured, below)"))
+# the prose that seed 2's finish changes: the N = 300 section's heading, seed 2's account of its runs, the commands
+# that read its file
+sub(r'## The defaults at N = 300( \(in progress\))?\n', f"## The defaults at N = 300{'' if FIN[2] else ' (in progress)'}\n")
+if FIN[2]:
+    day2, when2 = finished_when(2)
+sub(r'\*\*Seed 2, (in progress \(since|finished on [\d-]+ \(started) 2026-12-18 evening\):\*\*',
+    f"**Seed 2, {f'finished on {day2} (started' if FIN[2] else 'in progress (since'} 2026-12-18 evening):**")
+sub(r'(checkpoint `N300_seed2\.txt\.partial`|aggregate `N300_seed2\.txt`, sidecar `N300_seed2\.txt\.json`), log '
+    r'`N300_seed2\.log`, pieces\n`N300_seed2\.txt\.pieces\.tsv`(; it reached N = \d+ on [\d-]+ [\d:]+ UTC)?\. '
+    r'From 2026-12-24 03:28 UTC it (runs|ran) on',
+    ("aggregate `N300_seed2.txt`, sidecar `N300_seed2.txt.json`, log `N300_seed2.log`, pieces\n"
+     f"`N300_seed2.txt.pieces.tsv`; it reached N = {n2} on {when2} UTC. From 2026-12-24 03:28 UTC it ran on") if FIN[2] else
+    ("checkpoint `N300_seed2.txt.partial`, log `N300_seed2.log`, pieces\n"
+     "`N300_seed2.txt.pieces.tsv`. From 2026-12-24 03:28 UTC it runs on"))
+s, n = re.subn(r'(scripts/(growth_pieces|timestep_summary)\.py results/growth_benchmark_runs/)partial/kinetic/N300_seed2\.txt'
+               r'(\.partial)?\n', lambda m: f"{m.group(1)}{growth(2)[len(R) + 1:]}\n", s)
+assert n == 2, "the growth_pieces.py and timestep_summary.py commands on seed 2"
 md_path, md = p, s
 p = 'README.md'
 r = open(p).read()
@@ -321,7 +370,8 @@ def sub_readme(pattern, repl):
 
 
 sub_readme(r'\((extrapolated from growths to N = \d+ and N = \d+ so far|one growth took [\d.]+ days; the other,\s+'
-           r'extrapolated from N = \d+ so far, ~[\d.-]+ days)\)',
+           r'extrapolated from N = \d+ so far, ~[\d.-]+ days|two growths took [\d.]+ and [\d.]+ days)\)',
+           f"(two growths took {V['tot1']} and {V['tot2']} days)" if FIN[2] else
            f"(one growth took {V['tot1']} days; the other,\n  extrapolated from N = {n2} so far, {V['tot2']} days)" if FIN[1] else
            f"(extrapolated from growths to N = {n1} and N = {n2} so far)")
 sub_readme(r'\([\d.]+ days on average for a random seed, 10-90% [\d.]+-[\d.]+ days;',

@@ -7,7 +7,10 @@
 - A pattern that no longer matches stops it before any file is written.
 - A finished seed 1 is written as finished (its CPU time, "Finished at N = ..", the N = 300 section's account of the
   runs), and that text is again its fixed point.
-- A finished seed 2 (its text is not written yet) stops it with a message that says so, before any file is written.
+- Both seeds finished are written as finished (their CPU times, the N = 300 section's heading and seed 2's account of
+  its runs, the commands on the finished file), and that text is again its fixed point.
+- A finished seed 2 with seed 1 in progress (its text is not written) stops it with a message that says so, before any
+  file is written.
 
 The copy is of the working tree. While a growth runs, its checkpoint can be a collision ahead of its pieces file;
 the docs are then not yet written for it, and the two fixed-point tests are skipped."""
@@ -161,12 +164,53 @@ class UpdateN300Numbers(unittest.TestCase):
         for p in DOCS:
             self.assertEqual(read(self.root, p), before[p], f"{p} changed on a second run")
 
-    def test_a_finished_seed_2_stops_it_before_writing(self):
-        self.finish(2)
+    def test_both_seeds_finished_are_written_as_finished(self):
+        self.skip_while_a_growth_runs()
+        for k in (1, 2):
+            if os.path.exists(os.path.join(self.root, f"{K}/N300_seed{k}.txt.partial")):
+                self.finish(k)
+        m = {k: re.search(r"Finished at N = (\d+): (\d+) s of CPU \(([\d.]+) days\)", self.pieces(k)).groups()
+             for k in (1, 2)}
+        (n1, cpu1, days1), (n2, cpu2, days2) = m[1], m[2]
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        readme, md = read(self.root, "README.md"), read(self.root, "results/growth_benchmark.md")
+        self.assertIn(f"(two growths took {days1} and {days2} days)", readme)
+        self.assertIn(f"| 300 | 2 | seed 1: **{cpu1} s = {days1} days**; seed 2: **{cpu2} s = {days2} days** (model: ",
+                      md)
+        self.assertIn(f"| 300 | seed 1: {cpu1} s = {days1} days; seed 2: {cpu2} s = {days2} days |", md)
+        self.assertIn(f"- Seed 1 took **{days1} days** and seed 2 **{days2} days**; the model gives", md)
+        self.assertIn(f"and its whole growth\n  took {days2} days (model: ", md)
+        self.assertIn("\n## The defaults at N = 300\n", md)
+        self.assertIn("**Seed 2, finished on ", md)
+        self.assertIn(f"`N300_seed2.txt.pieces.tsv`; it reached N = {n2} on ", md)
+        self.assertNotIn("N300_seed2.txt.partial\n", md)  # the commands name the finished file
+        self.assertIn(f"measured below: two seeds, {days1} and {days2}\ndays)", md)
+        self.assertNotIn("seed 2 in progress", md)
+        self.assertNotIn("seed 2 so far", md)
+        self.assertIn(f"seed 1 finished at N = {n1}, seed 2 finished at N = {n2})\n",
+                      read(self.root, f"{R}/cost_model/N300.txt"))
+        seed2 = md[md.index("Pieces of `N300_seed2.txt`"):]
+        self.assertIn(f"\nFinished at N = {n2}: {cpu2} s of CPU", seed2)
+        # and the finished form is its fixed point
+        before = {p: read(self.root, p) for p in DOCS}
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        for p in DOCS:
+            self.assertEqual(read(self.root, p), before[p], f"{p} changed on a second run")
+
+    def test_a_finished_seed_2_before_seed_1_stops_it_before_writing(self):
+        # (seed 1 is finished here; a seed 1 made to look in progress again, with seed 2 finished)
+        path = os.path.join(self.root, f"{K}/N300_seed1.txt")
+        if not os.path.exists(path + ".partial"):
+            os.rename(path, path + ".partial")
+            os.rename(path + ".json", path + ".partial.json")
+        if os.path.exists(os.path.join(self.root, f"{K}/N300_seed2.txt.partial")):
+            self.finish(2)
         before = {p: read(self.root, p) for p in DOCS}
         r = self.update()
         self.assertEqual(r.returncode, 1)
-        self.assertIn("seed 2 has finished", r.stderr)
+        self.assertIn("seed 2 has finished before seed 1", r.stderr)
         for p in DOCS:
             self.assertEqual(read(self.root, p), before[p], f"{p} was written")
 
