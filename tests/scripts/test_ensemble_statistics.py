@@ -149,9 +149,9 @@ class EnsembleCompareRun(unittest.TestCase):
     def tearDown(self):
         self.dir.cleanup()
 
-    def run_script(self, *args):
+    def run_script(self, *args, n=3):
         return subprocess.run([sys.executable, os.path.join(scripts_support.SCRIPTS, "ensemble_compare.py"),
-                               "--binary", scripts_support.BINARY, "--N", "3", "--jobs", "1", "--out", self.dir.name,
+                               "--binary", scripts_support.BINARY, "--N", str(n), "--jobs", "1", "--out", self.dir.name,
                                *args], capture_output=True, text=True)
 
     def test_two_variants_of_the_same_configuration_agree_exactly(self):
@@ -208,23 +208,25 @@ class EnsembleCompareRun(unittest.TestCase):
         self.assertIn("stopped (--stop-at 0 s or a signal) with 4 of 4 aggregates not grown", r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "report.md")))
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")))
-        # 0.05 s: the first run gets the time left as its --stop-at and stops (N = 3 takes ~0.2 s), keeping its
+        # 0.5 s: the first run gets the time left as its --stop-at and stops (N = 6 takes ~1 s), keeping its
         # checkpoint: inside its first collisions, or, on a loaded machine, between them (where a run stops is
-        # dustagg's, tested in test_cli_stop_inside.cpp); no other run starts
-        r = self.run_script(*variants, "--stop-at", "0.05")
+        # dustagg's, tested in test_cli_stop_inside.cpp); no other run starts. (The time from the script's start
+        # to its first run's is taken from the limit; 0.5 s leaves room for a loaded machine: with 0.05 s and N = 3
+        # the script once found no time left, under four other jobs on two cores.)
+        r = self.run_script(*variants, "--stop-at", "0.5", n=6)
         self.assertEqual(r.returncode, 3, r.stderr)
-        self.assertRegex(r.stderr, r"dustagg: stopped \(--stop-at 0\.0[0-5]\d* s")  # 0.05 s less the start
+        self.assertRegex(r.stderr, r"dustagg: stopped \(--stop-at 0\.([0-4]\d*|500) s")  # 0.5 s less the start
         self.assertTrue(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")), r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")))
         # with time enough, the runs get the time left as their --stop-at and finish, the stopped one going on from
         # where it stopped: the report is that of a run without a limit
-        r = self.run_script(*variants, "--stop-at", "600")
+        r = self.run_script(*variants, "--stop-at", "600", n=6)
         self.assertEqual(r.returncode, 0, r.stderr)
         with open(os.path.join(self.dir.name, "report.md")) as f:
             limited = [line for line in f if line.startswith("| ")]
         with tempfile.TemporaryDirectory() as other:
             r = subprocess.run([sys.executable, os.path.join(scripts_support.SCRIPTS, "ensemble_compare.py"),
-                                "--binary", scripts_support.BINARY, "--N", "3", "--jobs", "1", "--out", other,
+                                "--binary", scripts_support.BINARY, "--N", "6", "--jobs", "1", "--out", other,
                                 *variants], capture_output=True, text=True)
             self.assertEqual(r.returncode, 0, r.stderr)
             with open(os.path.join(other, "report.md")) as f:
