@@ -79,6 +79,13 @@ class UpdateN300Numbers(unittest.TestCase):
         return subprocess.run([sys.executable, "scripts/growth_pieces.py", path],
                               cwd=self.root, capture_output=True, text=True, check=True).stdout
 
+    def assert_a_second_run_changes_nothing(self):
+        before = {p: read(self.root, p) for p in DOCS}
+        r = self.update()
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        for p in DOCS:
+            self.assertEqual(read(self.root, p), before[p], f"{p} changed on a second run")
+
     def skip_while_a_growth_runs(self):
         for k in (1, 2):
             if "past the last piece" in self.pieces(k):
@@ -157,12 +164,7 @@ class UpdateN300Numbers(unittest.TestCase):
         seed1 = md[md.index("Pieces of `N300_seed1.txt`"):md.index("Pieces of `N300_seed2.txt`")]
         self.assertIn(f"\nFinished at N = {n}: {cpu} s of CPU", seed1)
         self.assertNotIn("\nAt N = ", seed1)
-        # and the finished form is its fixed point
-        before = {p: read(self.root, p) for p in DOCS}
-        r = self.update()
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        for p in DOCS:
-            self.assertEqual(read(self.root, p), before[p], f"{p} changed on a second run")
+        self.assert_a_second_run_changes_nothing()  # the finished form is its fixed point
 
     def test_both_seeds_finished_are_written_as_finished(self):
         self.skip_while_a_growth_runs()
@@ -192,12 +194,7 @@ class UpdateN300Numbers(unittest.TestCase):
                       read(self.root, f"{R}/cost_model/N300.txt"))
         seed2 = md[md.index("Pieces of `N300_seed2.txt`"):]
         self.assertIn(f"\nFinished at N = {n2}: {cpu2} s of CPU", seed2)
-        # and the finished form is its fixed point
-        before = {p: read(self.root, p) for p in DOCS}
-        r = self.update()
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        for p in DOCS:
-            self.assertEqual(read(self.root, p), before[p], f"{p} changed on a second run")
+        self.assert_a_second_run_changes_nothing()  # the finished form is its fixed point
 
     def test_a_finished_seed_2_before_seed_1_stops_it_before_writing(self):
         # (seed 1 is finished here; a seed 1 made to look in progress again, with seed 2 finished)
