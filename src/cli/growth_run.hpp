@@ -16,7 +16,9 @@
 // alone, and the collision runs again from its start (the same result, later).
 // Inside a long collision the pair is also written every
 // --collision-save-every seconds (600 by default) without stopping, so that
-// a run killed outright (SIGKILL, a crash) goes on from there too.
+// a run killed outright (SIGKILL, a crash) goes on from there too (a save
+// replaces the pair in steps that each leave one whole, the new state first
+// written beside the old as PATH.partial.collision.next).
 #include <chrono>
 #include <optional>
 #include <stdexcept>
@@ -96,7 +98,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
 
 // Removes the checkpoint of the growth into `output` (OUT.partial, its .json
 // and .stages, the previous one, OUT.partial.prev and its .json, and the
-// collision in progress, OUT.partial.collision and its .json).
+// collision in progress, OUT.partial.collision, its .json and .next).
 void remove_checkpoint(const std::string& output);
 
 }  // namespace dustagg::cli

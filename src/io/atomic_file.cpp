@@ -88,6 +88,12 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
   for (const auto& d : dirs) flush_directory(d);
 }
 
+void rename_over(const std::string& from, const std::string& to) {
+  if (std::rename(from.c_str(), to.c_str()) != 0)
+    throw std::runtime_error("cannot rename " + from + " to " + to + ": " + std::strerror(errno));
+  flush_directory(directory_of(to));
+}
+
 void write_file_atomically(const std::string& path, std::string_view content) {
   write_files_atomically({{path, content}});
 }

@@ -19,4 +19,8 @@ void write_file_atomically(const std::string& path, std::string_view content);
 // microseconds between two renames, not for the time a flush takes.
 void write_files_atomically(const std::vector<std::pair<std::string, std::string_view>>& files);
 
+// Renames FROM over TO (one step: TO is the old file or the new one, never
+// neither) and flushes TO's directory; throws, naming both, on failure.
+void rename_over(const std::string& from, const std::string& to);
+
 }  // namespace dustagg::io

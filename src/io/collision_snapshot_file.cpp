@@ -19,12 +19,27 @@ void write_collision_snapshot(const std::string& path, const CollisionSnapshot& 
   meta["state_bytes"] = s.state.size();
   meta["state_fingerprint"] = bytes_fingerprint(s.state);
   const std::string text = meta.dump(2) + "\n";
-  write_files_atomically({{path, s.state}, {path + ".json", text}});
+  const std::string next = next_collision_state(path);
+  write_file_atomically(next, s.state);
+  write_file_atomically(path + ".json", text);
+  rename_over(next, path);
 }
+
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+}  // namespace
 
 std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& path, std::string& why) {
   namespace fs = std::filesystem;
-  if (!fs::exists(path) || !fs::exists(path + ".json")) return std::nullopt;
+  const std::string next = next_collision_state(path);
+  if (!fs::exists(path + ".json") || (!fs::exists(path) && !fs::exists(next))) return std::nullopt;
   std::ifstream jin(path + ".json");
   const nlohmann::json j = nlohmann::json::parse(jin, nullptr, false);
   if (j.is_discarded() || !j.is_object()) {
@@ -41,19 +56,26 @@ std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& 
           std::to_string(collision_state_format);
     return std::nullopt;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  CollisionSnapshotFile f;
-  f.snapshot.state = bytes.str();
-  if (f.snapshot.state.size() != j.at("state_bytes").get<std::size_t>()) {
-    why = path + " has " + std::to_string(f.snapshot.state.size()) + " bytes, its json names " +
-          std::to_string(j.at("state_bytes").get<std::size_t>());
+  if (!j.at("state_bytes").is_number_unsigned() || !j.at("state_fingerprint").is_string()) {
+    why = path + ".json's state_bytes or state_fingerprint is not one";
     return std::nullopt;
   }
-  if (!j.at("state_fingerprint").is_string() ||
-      bytes_fingerprint(f.snapshot.state) != j.at("state_fingerprint").get<std::string>()) {
-    why = path + " is not the state its json names (torn by a crash, or another file)";
+  const std::size_t bytes = j.at("state_bytes").get<std::size_t>();
+  const std::string print = j.at("state_fingerprint").get<std::string>();
+  CollisionSnapshotFile f;
+  bool found = false;
+  for (const std::string& candidate : {path, next}) {  // see the header: after a crash, either
+    if (!fs::exists(candidate)) continue;
+    std::string state = read_bytes(candidate);
+    if (state.size() == bytes && bytes_fingerprint(state) == print) {
+      f.snapshot.state = std::move(state);
+      found = true;
+      break;
+    }
+  }
+  if (!found) {
+    why = path + " is not the state its json names (" + std::to_string(bytes) +
+          " bytes and its fingerprint; neither is " + next + "): torn, or another file";
     return std::nullopt;
   }
   f.snapshot.index = j.at("collision").get<std::uint32_t>();
@@ -65,8 +87,9 @@ std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& 
 }
 
 void remove_collision_snapshot(const std::string& path) {
-  std::filesystem::remove(path);
   std::filesystem::remove(path + ".json");
+  std::filesystem::remove(path);
+  std::filesystem::remove(next_collision_state(path));
 }
 
 }  // namespace dustagg::io

@@ -6,10 +6,13 @@
 //   PATH.json   which collision, attempt and step it is, the record of the
 //               attempts before, and what the caller adds (the checkpoint it
 //               belongs to, the configuration, wall and CPU time so far).
-// Both are written atomically, the state first, so a crash leaves the pair
-// whole or a new state beside the json of an older one; the json's
-// fingerprint of its state tells them apart (and the collision is then run
-// again from its start, which gives the same result, later).
+// A new pair replaces the old one in three steps, each a rename, so that a
+// crash (SIGKILL, a lost node) at any point leaves a whole pair on disk:
+//   1. the new state is written beside the old as next_collision_state(PATH);
+//   2. PATH.json is replaced by the new one (its fingerprint: the new state's);
+//   3. next_collision_state(PATH) is renamed over PATH.
+// The reader takes whichever of PATH and next_collision_state(PATH) has the
+// fingerprint PATH.json names: after 1 the old PATH, after 2 the new next.
 #include <optional>
 #include <string>
 
@@ -25,6 +28,8 @@ namespace dustagg::io {
 // state's size per format, and fails on a change of size until it is raised).
 inline constexpr int collision_state_format = 1;
 
+inline std::string next_collision_state(const std::string& path) { return path + ".next"; }
+
 void write_collision_snapshot(const std::string& path, const CollisionSnapshot& s, nlohmann::ordered_json meta);
 
 struct CollisionSnapshotFile {
@@ -32,11 +37,13 @@ struct CollisionSnapshotFile {
   nlohmann::json meta;  // all of PATH.json
 };
 
-// Nothing if PATH or PATH.json is missing. A pair that is not one (not JSON,
-// keys missing, another state_format, the state's size or fingerprint not the one its json names) gives the reason
-// in `why` and nothing else.
+// Nothing if PATH.json is missing, or both PATH and next_collision_state(PATH).
+// A pair that is not one (not JSON, keys missing, another state_format, no
+// state of the size and fingerprint its json names) gives the reason in `why`
+// and nothing else.
 std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& path, std::string& why);
 
+// Removes PATH.json first (no pair is left named), then both states.
 void remove_collision_snapshot(const std::string& path);
 
 }  // namespace dustagg::io

@@ -20,6 +20,7 @@
 #include <nlohmann/json.hpp>
 
 #include "growth_test_support.hpp"
+#include "io/collision_snapshot_file.hpp"
 #include "io/library_file.hpp"
 #include "support/run_command.hpp"
 
@@ -184,9 +185,11 @@ TEST(CliStopInside, SigtermStopsTheRunAndResumeGivesTheSameFile) {
 
 // --collision-save-every writes the collision in progress while the run goes
 // on, so that one killed outright (SIGKILL: no chance to save) goes on from
-// the last save: the process is frozen (SIGSTOP) where a whole pair of
-// collision files of collision >= 3 is on disk, killed there, and --resume
-// goes on from that pair's step to the unbroken run's file.
+// the last save: the process is frozen (SIGSTOP) again and again, at any point
+// of its saves, until the collision files on disk read as a pair of collision
+// >= 3 (they must read as one at every freeze: a save replaces a pair in
+// steps that each leave one whole), killed there, and --resume goes on from
+// that pair's step to the unbroken run's file.
 TEST(CliStopInside, AKilledRunGoesOnFromTheLastTimedSave) {
   TempDir dir("cli_sigkill");
   const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
@@ -206,14 +209,15 @@ TEST(CliStopInside, AKilledRunGoesOnFromTheLastTimedSave) {
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
     kill(pid, SIGSTOP);
     waitpid(pid, &status, WUNTRACED);
-    try {  // a pair written whole (the state's size as its json says)
-      const nlohmann::json meta = read_json(collision + ".json");
-      if (meta.at("collision").get<int>() >= 3 &&
-          fs::file_size(collision) == meta.at("state_bytes").get<std::uintmax_t>()) {
-        saved_steps = meta.at("steps").get<std::uint64_t>();
-        saved_collision = meta.at("collision").get<int>();
-      }
-    } catch (const std::exception&) {
+    std::string why;  // a pair on disk as --resume reads it (a save in progress leaves the one before)
+    if (const auto f = io::read_collision_snapshot(collision, why); f && f->snapshot.index >= 3) {
+      saved_steps = f->snapshot.steps;
+      saved_collision = static_cast<int>(f->snapshot.index);
+    }
+    if (!why.empty()) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+      FAIL() << "a save left no whole pair: " << why;
     }
     if (saved_steps == 0) kill(pid, SIGCONT);
   }
