@@ -572,8 +572,11 @@ std::uint32_t checkpoint_stage(const std::string& out) {
 
 // A run killed with SIGKILL partway leaves OUT.partial; --resume continues it
 // to the same bytes as an uninterrupted run. The kill lands after stage 3 of
-// 9: the six collisions left take far longer (>= 50 ms each) than the 2 ms
-// between looks at the checkpoint, so a run that got away is a failure.
+// 9: every 2 ms the run is frozen (SIGSTOP) and its checkpoint read, and it
+// is killed there, still frozen, once that holds 3 projectiles (so a slow
+// test process cannot let the run write on between the look and the kill);
+// the six collisions left take far longer (>= 50 ms each), so a run that got
+// away is a failure.
 TEST(CliGrow, ResumeAfterAKilledRun) {
   TempDir dir("cli_kill");
   const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
@@ -591,12 +594,17 @@ TEST(CliGrow, ResumeAfterAKilledRun) {
       finished = true;
       break;
     }
-    // kill only at a consistent checkpoint (state and metadata of the same
-    // stage): right after the metadata is renamed, the state of that stage is
-    // still being written (see InconsistentCheckpointIsNotSilentlyResumed)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    kill(pid, SIGSTOP);
+    if (waitpid(pid, &status, WUNTRACED) == pid && !WIFSTOPPED(status)) {
+      finished = true;  // it ended before the stop
+      break;
+    }
+    // a consistent checkpoint (state and metadata of the same stage): frozen
+    // between its two renames it is not (see InconsistentCheckpointIsNotSilentlyResumed)
     used = checkpoint_stage(out);
     if (used >= 3) break;
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    kill(pid, SIGCONT);
   }
   if (!finished) {
     kill(pid, SIGKILL);
