@@ -4,13 +4,11 @@
 // from two saves (the files each step leaves) and read.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <fstream>
-#include <sstream>
 #include <string>
 
+#include "growth_test_support.hpp"
 #include "io/collision_snapshot_file.hpp"
 
 namespace dustagg {
@@ -18,19 +16,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Dir {
-  fs::path path = fs::temp_directory_path() / ("dustagg_snapshot_file_" + std::to_string(::getpid()));
-  Dir() {
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~Dir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  std::string file(const std::string& name) const { return (path / name).string(); }
-  std::size_t entries() const { return static_cast<std::size_t>(std::distance(fs::directory_iterator(path), {})); }
-};
+std::size_t entries(const growth_test::TempDir& d) {
+  return static_cast<std::size_t>(std::distance(fs::directory_iterator(d.path()), {}));
+}
 
 CollisionSnapshot snapshot(std::uint64_t steps, char fill) {
   CollisionSnapshot s;
@@ -47,7 +35,7 @@ std::optional<io::CollisionSnapshotFile> read(const std::string& path, std::stri
 }
 
 TEST(CollisionSnapshotFile, ASavedPairReadsBackAndASecondReplacesIt) {
-  Dir d;
+  growth_test::TempDir d("snapshot_file");
   const std::string p = d.file("k.txt.partial.collision");
   std::string why;
   EXPECT_FALSE(read(p, why)) << "nothing saved yet";
@@ -63,14 +51,14 @@ TEST(CollisionSnapshotFile, ASavedPairReadsBackAndASecondReplacesIt) {
   ASSERT_TRUE(f) << why;
   EXPECT_EQ(f->snapshot.steps, 2000u);
   EXPECT_EQ(f->snapshot.state, std::string(4096, 'b'));
-  EXPECT_EQ(d.entries(), 2u) << "a save left more than PATH and PATH.json";
+  EXPECT_EQ(entries(d), 2u) << "a save left more than PATH and PATH.json";
   io::remove_collision_snapshot(p);
-  EXPECT_EQ(d.entries(), 0u);
+  EXPECT_EQ(entries(d), 0u);
 }
 
 // The files a save of "new" over "old" leaves after each of its steps.
 struct Crash {
-  Dir d;
+  growth_test::TempDir d{"snapshot_crash"};
   std::string p = d.file("k.txt.partial.collision");
   std::string new_json;
   Crash() {
