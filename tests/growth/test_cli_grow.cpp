@@ -595,8 +595,7 @@ TEST(CliGrow, ResumeAfterAKilledRun) {
       break;
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(2));
-    kill(pid, SIGSTOP);
-    if (waitpid(pid, &status, WUNTRACED) == pid && !WIFSTOPPED(status)) {
+    if (!testing::freeze(pid)) {
       finished = true;  // it ended before the stop
       break;
     }

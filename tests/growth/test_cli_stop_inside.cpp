@@ -207,9 +207,7 @@ TEST(CliStopInside, AKilledRunGoesOnFromTheLastTimedSave) {
     ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(60)) << "no collision file seen";
     ASSERT_NE(waitpid(pid, &status, WNOHANG), pid) << "the run finished before a save of collision 3 was seen";
     std::this_thread::sleep_for(std::chrono::milliseconds(3));
-    kill(pid, SIGSTOP);
-    ASSERT_FALSE(waitpid(pid, &status, WUNTRACED) == pid && !WIFSTOPPED(status))
-        << "the run finished before a save of collision 3 was seen";
+    ASSERT_TRUE(testing::freeze(pid)) << "the run finished before a save of collision 3 was seen";
     std::string why;  // a pair on disk as --resume reads it (a save in progress leaves the one before)
     if (const auto f = io::read_collision_snapshot(collision, why); f && f->snapshot.index >= 3) {
       saved_steps = f->snapshot.steps;

@@ -2,6 +2,7 @@
 // Runs the dustagg executable as a user would, capturing stdout+stderr; or
 // starts it in the background (to signal or kill it while it runs).
 #include <fcntl.h>
+#include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
@@ -48,6 +49,15 @@ inline pid_t spawn_dustagg(const std::vector<std::string>& args, const std::stri
   posix_spawn_file_actions_destroy(&fa);
   if (rc != 0) throw std::runtime_error("cannot start " + all[0]);
   return pid;
+}
+
+// Freezes a spawned run (SIGSTOP) and waits until it is stopped: true, it
+// waits frozen for SIGCONT or SIGKILL; false, it had ended before the stop
+// (and is reaped now).
+inline bool freeze(pid_t pid) {
+  kill(pid, SIGSTOP);
+  int status = 0;
+  return !(waitpid(pid, &status, WUNTRACED) == pid && !WIFSTOPPED(status));
 }
 
 }  // namespace dustagg::testing
