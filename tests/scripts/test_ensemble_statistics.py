@@ -215,7 +215,7 @@ class EnsembleCompareRun(unittest.TestCase):
         # the script once found no time left, under four other jobs on two cores.)
         r = self.run_script(*variants, "--stop-at", "0.5", n=6)
         self.assertEqual(r.returncode, 3, r.stderr)
-        self.assertRegex(r.stderr, r"dustagg: stopped \(--stop-at 0\.([0-4]\d*|500) s")  # 0.5 s less the start
+        self.assertRegex(r.stderr, r"dustagg: stopped \(--stop-at 0\.([0-4]\d*|50*) s")  # 0.5 s less the start (%g: 0.5 when it rounds up)
         self.assertTrue(os.path.exists(os.path.join(self.dir.name, "A_seed001.txt.partial")), r.stderr)
         self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")))
         # with time enough, the runs get the time left as their --stop-at and finish, the stopped one going on from
