@@ -9,16 +9,44 @@
 #include <string>
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 namespace dustagg::io {
 namespace {
 
-std::string temporary_path(const std::string& path) {
+std::string host_name() {
   char host[256] = "host";
   if (::gethostname(host, sizeof host) != 0) std::snprintf(host, sizeof host, "host");
   host[sizeof host - 1] = '\0';
-  return path + ".tmp." + host + "." + std::to_string(::getpid());
+  return host;
+}
+
+std::string temporary_path(const std::string& path) {
+  return path + ".tmp." + host_name() + "." + std::to_string(::getpid());
+}
+
+// Removes the temporary files of path (PATH.tmp.HOST.PID) that a process of
+// this host left when it was killed in the middle of a write: those whose
+// PID no longer exists here. A living PID's file (another writer of the same
+// path, or a PID taken again) and other hosts' files (array tasks on a shared
+// directory) are left alone. Best effort: a failure here changes nothing.
+void remove_stale_temporaries(const std::string& path) {
+  namespace fs = std::filesystem;
+  const fs::path p(path);
+  const std::string prefix = p.filename().string() + ".tmp." + host_name() + ".";
+  std::error_code ec;
+  for (fs::directory_iterator it(p.has_parent_path() ? p.parent_path() : fs::path("."), ec), end; !ec && it != end;
+       it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      continue;
+    const long pid = std::stol(digits);
+    if (pid <= 0 || pid == ::getpid()) continue;
+    if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) ::unlink(it->path().c_str());
+  }
 }
 
 // Writes content to tmp and flushes it to disk; on any failure removes tmp
@@ -86,6 +114,7 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
   for (const auto& f : files)
     if (const std::string d = directory_of(f.first); std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);
   for (const auto& d : dirs) flush_directory(d);
+  for (const auto& f : files) remove_stale_temporaries(f.first);
 }
 
 void rename_over(const std::string& from, const std::string& to) {

@@ -1,6 +1,7 @@
 // Atomic file writes (io/atomic_file.hpp): the file is always whole, no
-// temporary file is left, and processes writing the same path at once (array
-// tasks on one library directory) neither fail nor mix their contents.
+// temporary file is left (a killed writer's is removed by the next write),
+// and processes writing the same path at once (array tasks on one library
+// directory) neither fail nor mix their contents.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -69,6 +70,45 @@ TEST(AtomicFile, FilesThatBelongTogetherAreWrittenTogetherOrNotAtAll) {
   }
   EXPECT_EQ(read_all(a), "state 1\n") << "a file of a failed set was replaced";
   EXPECT_EQ(d.entries(), 2u) << "a temporary file of a failed set was left";
+}
+
+std::string this_host() {
+  char host[256] = "host";
+  if (::gethostname(host, sizeof host) != 0) return "host";
+  host[sizeof host - 1] = '\0';
+  return host;
+}
+
+// The PID of a process that has ended and been reaped (free again, and not
+// taken by another process in the microseconds of a test, pid_max permitting).
+pid_t ended_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  return pid;
+}
+
+// A writer killed in the middle of a write leaves PATH.tmp.HOST.PID. The next
+// write of PATH removes it if that PID has ended on this host; it keeps the
+// file of a living PID (a writer at work), another host's (a task on another
+// node of a shared directory), another path's, and a name that only looks
+// like one.
+TEST(AtomicFile, ANextWriteRemovesTheTemporaryFileOfAKilledWriter) {
+  Dir d;
+  const std::string f = (d.path / "a.json").string();
+  const std::string host = this_host();
+  const std::string dead = f + ".tmp." + host + "." + std::to_string(ended_pid());
+  const std::string living = f + ".tmp." + host + "." + std::to_string(::getppid());
+  const std::string other_host = f + ".tmp." + host + "x." + std::to_string(ended_pid());
+  const std::string other_path = (d.path / "b.json").string() + ".tmp." + host + "." + std::to_string(ended_pid());
+  const std::string not_a_pid = f + ".tmp." + host + ".12ab";
+  for (const auto& p : {dead, living, other_host, other_path, not_a_pid}) std::ofstream(p) << "half";
+  io::write_file_atomically(f, "whole\n");
+  EXPECT_EQ(read_all(f), "whole\n");
+  EXPECT_FALSE(fs::exists(dead)) << "the killed writer's temporary file was left";
+  for (const auto& p : {living, other_host, other_path, not_a_pid}) EXPECT_TRUE(fs::exists(p)) << p << " was removed";
+  EXPECT_EQ(d.entries(), 5u);
 }
 
 // Four processes write the same path 50 times each, each its own 256 KiB
