@@ -1,6 +1,7 @@
 #include "io/atomic_file.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -28,11 +29,15 @@ std::string temporary_path(const std::string& path) {
 
 // Removes the temporary files of path (PATH.tmp.HOST.PID) that a process of
 // this host left when it was killed in the middle of a write: those whose
-// PID no longer exists here. A living PID's file (another writer of the same
-// path, or a PID taken again) and other hosts' files (array tasks on a shared
-// directory) are left alone. Best effort: a failure here changes nothing.
+// PID no longer exists here and that were last written over an hour ago (a
+// write takes seconds at most, so this also spares a writer whose PID this
+// process cannot see: another PID namespace under the same host name). A
+// living PID's file (another writer of the same path, or a PID taken again)
+// and other hosts' files (array tasks on a shared directory) are left alone.
+// Best effort: a failure here changes nothing.
 void remove_stale_temporaries(const std::string& path) {
   namespace fs = std::filesystem;
+  constexpr auto min_age = std::chrono::hours(1);
   const fs::path p(path);
   const std::string prefix = p.filename().string() + ".tmp." + host_name() + ".";
   std::error_code ec;
@@ -45,6 +50,9 @@ void remove_stale_temporaries(const std::string& path) {
       continue;
     const long pid = std::stol(digits);
     if (pid <= 0 || pid == ::getpid()) continue;
+    std::error_code time_ec;
+    const auto written = fs::last_write_time(it->path(), time_ec);
+    if (time_ec || fs::file_time_type::clock::now() - written < min_age) continue;
     if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH) ::unlink(it->path().c_str());
   }
 }

@@ -5,7 +5,8 @@
 // writing the same file at once (array tasks on a shared library directory)
 // do not write into each other's temporary file: the last rename wins.
 // A process killed in the middle of a write leaves its temporary file; the
-// next write of PATH on the same host removes it (once that PID is gone).
+// next write of PATH on the same host removes it (once that PID is gone and
+// the file is over an hour old).
 #include <string>
 #include <string_view>
 #include <utility>

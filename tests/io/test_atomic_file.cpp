@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -90,10 +91,11 @@ pid_t ended_pid() {
 }
 
 // A writer killed in the middle of a write leaves PATH.tmp.HOST.PID. The next
-// write of PATH removes it if that PID has ended on this host; it keeps the
-// file of a living PID (a writer at work), another host's (a task on another
-// node of a shared directory), another path's, and a name that only looks
-// like one.
+// write of PATH removes it if that PID has ended on this host and the file is
+// over an hour old; it keeps the file of a living PID (a writer at work), a
+// recent one (a writer this process may not see), another host's (a task on
+// another node of a shared directory), another path's, and a name that only
+// looks like one.
 TEST(AtomicFile, ANextWriteRemovesTheTemporaryFileOfAKilledWriter) {
   Dir d;
   const std::string f = (d.path / "a.json").string();
@@ -103,12 +105,19 @@ TEST(AtomicFile, ANextWriteRemovesTheTemporaryFileOfAKilledWriter) {
   const std::string other_host = f + ".tmp." + host + "x." + std::to_string(ended_pid());
   const std::string other_path = (d.path / "b.json").string() + ".tmp." + host + "." + std::to_string(ended_pid());
   const std::string not_a_pid = f + ".tmp." + host + ".12ab";
-  for (const auto& p : {dead, living, other_host, other_path, not_a_pid}) std::ofstream(p) << "half";
+  const std::string recent = f + ".tmp." + host + "." + std::to_string(ended_pid());
+  const auto two_hours_ago = fs::file_time_type::clock::now() - std::chrono::hours(2);
+  for (const auto& p : {dead, living, other_host, other_path, not_a_pid}) {
+    std::ofstream(p) << "half";
+    fs::last_write_time(p, two_hours_ago);
+  }
+  std::ofstream(recent) << "half";
   io::write_file_atomically(f, "whole\n");
   EXPECT_EQ(read_all(f), "whole\n");
   EXPECT_FALSE(fs::exists(dead)) << "the killed writer's temporary file was left";
-  for (const auto& p : {living, other_host, other_path, not_a_pid}) EXPECT_TRUE(fs::exists(p)) << p << " was removed";
-  EXPECT_EQ(d.entries(), 5u);
+  for (const auto& p : {living, other_host, other_path, not_a_pid, recent})
+    EXPECT_TRUE(fs::exists(p)) << p << " was removed";
+  EXPECT_EQ(d.entries(), 6u);
 }
 
 // Four processes write the same path 50 times each, each its own 256 KiB
