@@ -23,29 +23,36 @@ std::string host_name() {
   return host;
 }
 
-std::string temporary_path(const std::string& path) {
-  return path + ".tmp." + host_name() + "." + std::to_string(::getpid());
+// The start of the temporary file names of path written on host:
+// "NAME.tmp.HOST." (the PID follows), NAME being path's file name.
+std::string temporary_prefix(const std::string& path, const std::string& host) {
+  return std::filesystem::path(path).filename().string() + ".tmp." + host + ".";
 }
 
-// Removes the temporary files of path (PATH.tmp.HOST.PID) that a process of
-// this host left when it was killed in the middle of a write: those whose
-// PID no longer exists here and that were last written over an hour ago (a
-// write takes seconds at most, so this also spares a writer whose PID this
-// process cannot see: another PID namespace under the same host name). A
-// living PID's file (another writer of the same path, or a PID taken again)
-// and other hosts' files (array tasks on a shared directory) are left alone.
-// Best effort: a failure here changes nothing.
-void remove_stale_temporaries(const std::string& path) {
+std::string temporary_path(const std::string& path, const std::string& host) {
+  return path + ".tmp." + host + "." + std::to_string(::getpid());
+}
+
+// Removes from dir the temporary files (NAME.tmp.HOST.PID, NAME.tmp.HOST.
+// one of prefixes) that a process of this host left when it was killed in the
+// middle of a write: those whose PID no longer exists here and that were last
+// written over an hour ago (a write takes seconds at most, so this also spares
+// a writer whose PID this process cannot see: another PID namespace under the
+// same host name). A living PID's file (another writer of the same path, or a
+// PID taken again) and other hosts' files (array tasks on a shared directory)
+// are left alone. One scan of dir for all its files of a write. Best effort: a
+// failure here changes nothing.
+void remove_stale_temporaries(const std::string& dir, const std::vector<std::string>& prefixes) {
   namespace fs = std::filesystem;
   constexpr auto min_age = std::chrono::hours(1);
-  const fs::path p(path);
-  const std::string prefix = p.filename().string() + ".tmp." + host_name() + ".";
   std::error_code ec;
-  for (fs::directory_iterator it(p.has_parent_path() ? p.parent_path() : fs::path("."), ec), end; !ec && it != end;
-       it.increment(ec)) {
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const std::string name = it->path().filename().string();
-    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
-    const std::string digits = name.substr(prefix.size());
+    const auto prefix = std::find_if(prefixes.begin(), prefixes.end(), [&](const std::string& q) {
+      return name.size() > q.size() && name.compare(0, q.size(), q) == 0;
+    });
+    if (prefix == prefixes.end()) continue;
+    const std::string digits = name.substr(prefix->size());
     if (digits.size() > 9 || !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
       continue;
     const long pid = std::stol(digits);
@@ -102,10 +109,11 @@ void flush_directory(const std::string& dir) {
 }  // namespace
 
 void write_files_atomically(const std::vector<std::pair<std::string, std::string_view>>& files) {
+  const std::string host = host_name();
   std::vector<std::string> tmps;
   try {
     for (const auto& [path, content] : files) {
-      tmps.push_back(temporary_path(path));
+      tmps.push_back(temporary_path(path, host));
       write_and_flush(tmps.back(), content);
     }
   } catch (...) {
@@ -118,11 +126,18 @@ void write_files_atomically(const std::vector<std::pair<std::string, std::string
       for (std::size_t l = k; l < tmps.size(); ++l) ::unlink(tmps[l].c_str());
       throw std::runtime_error("cannot rename " + tmps[k] + " to " + files[k].first + ": " + err);
     }
-  std::vector<std::string> dirs;
-  for (const auto& f : files)
-    if (const std::string d = directory_of(f.first); std::find(dirs.begin(), dirs.end(), d) == dirs.end()) dirs.push_back(d);
-  for (const auto& d : dirs) flush_directory(d);
-  for (const auto& f : files) remove_stale_temporaries(f.first);
+  // each directory once, with the temporary-name prefixes of its files
+  std::vector<std::pair<std::string, std::vector<std::string>>> dirs;
+  for (const auto& f : files) {
+    const std::string d = directory_of(f.first);
+    auto it = std::find_if(dirs.begin(), dirs.end(), [&](const auto& e) { return e.first == d; });
+    if (it == dirs.end()) it = dirs.insert(dirs.end(), {d, {}});
+    it->second.push_back(temporary_prefix(f.first, host));
+  }
+  for (const auto& [d, prefixes] : dirs) {
+    flush_directory(d);
+    remove_stale_temporaries(d, prefixes);
+  }
 }
 
 void rename_over(const std::string& from, const std::string& to) {

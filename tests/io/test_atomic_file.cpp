@@ -118,6 +118,10 @@ TEST(AtomicFile, ANextWriteRemovesTheTemporaryFileOfAKilledWriter) {
   for (const auto& p : {living, other_host, other_path, not_a_pid, recent})
     EXPECT_TRUE(fs::exists(p)) << p << " was removed";
   EXPECT_EQ(d.entries(), 6u);
+  // a set of files written together (one scan of their directory) removes each one's leftovers
+  io::write_files_atomically({{f, "whole\n"}, {(d.path / "b.json").string(), "{}\n"}});
+  EXPECT_FALSE(fs::exists(other_path)) << "b.json's killed writer's temporary file was left";
+  EXPECT_EQ(d.entries(), 6u);
 }
 
 // Four processes write the same path 50 times each, each its own 256 KiB
