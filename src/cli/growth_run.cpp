@@ -63,7 +63,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const std::string stages_partial = partial + ".stages";  // every stage so far, when kept
   const std::string in_progress = partial + ".collision";  // the collision in progress of a stopped run
   GrowthRunResult res;
-  const StopSignals signals;  // SIGTERM, SIGINT: stop at the next check, keeping everything
+  const StopSignals signals;  // SIGTERM, SIGINT, SIGHUP, SIGPIPE: stop at the next check, keeping everything
 
   GrowthPlan plan = g.plan;
   const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);

@@ -7,7 +7,7 @@
 // aggregate with its metadata. Shared by `dustagg grow` and `dustagg library`.
 // (Reading what a run starts from: growth_sources.hpp.)
 //
-// A growth stopped inside a collision (--stop-at, SIGTERM, SIGINT) also keeps
+// A growth stopped inside a collision (--stop-at, a signal: cli/stop_signal.hpp) also keeps
 // the collision in progress, PATH.partial.collision + .json
 // (io/collision_snapshot_file.hpp), and --resume goes on with it from the
 // step where it stopped: the result is bit for bit that of the run that

@@ -1,10 +1,20 @@
 #pragma once
-// SIGTERM and SIGINT (a batch system's time limit, Ctrl-C) during a growth:
-// while a StopSignals lives, the first of them only sets a flag, which the
-// growth reads at its next settle check or stage (cli/growth_run.hpp) to stop
-// there with its checkpoint and collision in progress kept (exit status 3);
-// the handler is reset by that first signal, so a second one ends the
-// process at once. The previous handlers come back when it goes.
+// The signals that stop a growth, which while a StopSignals lives only set a
+// flag, read by the growth at its next settle check or stage
+// (cli/growth_run.hpp) to stop there with its checkpoint and collision in
+// progress kept (exit status 3):
+// - SIGTERM and SIGINT (a batch system's time limit, `kill`, Ctrl-C). The
+//   first one resets its handler, so a second one ends the process at once.
+// - SIGHUP (the terminal or ssh session of the run has gone), likewise; but
+//   if it was ignored when the StopSignals was made (`nohup`), it stays so.
+// - SIGPIPE (the reader of the run's stderr has gone: `| tee log` ended, or
+//   the script that started it was killed). Every later write to that pipe
+//   would raise it again, so it does not end the process at a second one:
+//   its handler stays, and once one came SIGPIPE is left ignored when the
+//   StopSignals goes, so that the stop message (which then fails to write,
+//   EPIPE) does not end the process before its exit status 3. Ignored when
+//   the StopSignals was made, it stays ignored: writes fail, the run goes on.
+// The previous handlers come back when it goes.
 #include <csignal>
 
 namespace dustagg::cli {
@@ -16,14 +26,14 @@ class StopSignals {
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
 
-  // The signal received since construction (0: none).
+  // The signal received since construction (0: none; the first if several).
   static int received();
 
  private:
-  struct sigaction old_term_{}, old_int_{};
+  struct sigaction old_term_{}, old_int_{}, old_hup_{}, old_pipe_{};
 };
 
-// The signal's name ("SIGTERM", "SIGINT", or its number).
+// The signal's name ("SIGTERM", "SIGINT", "SIGHUP", "SIGPIPE", or "a signal").
 const char* signal_name(int sig);
 
 }  // namespace dustagg::cli

@@ -1,12 +1,14 @@
 // `dustagg grow` and `dustagg library` stopped inside a collision (--stop-at,
-// SIGTERM), or killed after a timed save (--collision-save-every), keep the
-// collision in progress beside the checkpoint
-// (OUT.partial.collision + .json, cli/growth_run.hpp), and --resume goes on
-// from the step where it stopped: the final files are byte for byte those of
-// the run that never stopped.
+// SIGTERM, SIGHUP, a broken stderr pipe), or killed after a timed save
+// (--collision-save-every), keep the collision in progress beside the
+// checkpoint (OUT.partial.collision + .json, cli/growth_run.hpp), and
+// --resume goes on from the step where it stopped: the final files are byte
+// for byte those of the run that never stopped.
 #include <gtest/gtest.h>
 
+#include <fcntl.h>
 #include <signal.h>
+#include <unistd.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -141,46 +143,116 @@ TEST(CliStopInside, AForeignCollisionFileIsLeftAloneAndTheCollisionRunsAgain) {
   EXPECT_EQ(read_bytes(out + ".b"), read_bytes(ref));
 }
 
-// SIGTERM (a batch system's time limit) stops the run at its next settle
-// check with exit status 3, keeping the checkpoint and the collision in
-// progress; --resume gives the unbroken run's file.
-TEST(CliStopInside, SigtermStopsTheRunAndResumeGivesTheSameFile) {
-  TempDir dir("cli_sigterm");
+// Waits until the spawned run's checkpoint holds 3 projectiles (a little into
+// the next collision), calling poll() between looks; false if the run ended
+// before (status then has its wait status).
+template <class Poll>
+bool wait_for_three_projectiles(pid_t pid, const std::string& out, int& status, Poll poll) {
+  const auto t0 = std::chrono::steady_clock::now();
+  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return false;
+    try {
+      if (fs::exists(out + ".partial.json") && read_json(out + ".partial.json").at("projectiles_used").get<int>() >= 3)
+        return true;
+    } catch (const std::exception&) {
+    }
+    poll();
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return true;
+}
+
+// The run was stopped with exit status 3, keeping the checkpoint (and the
+// collision in progress); --resume gives the unbroken run's file ref.
+void expect_stopped_and_resumed_to(int status, const std::string& out, const std::string& ref, const char* why) {
+  ASSERT_TRUE(WIFEXITED(status)) << why << " ended the process (signal " << WTERMSIG(status)
+                                 << ") instead of stopping the growth";
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  ASSERT_FALSE(fs::exists(out));
+  ASSERT_TRUE(fs::exists(out + ".partial"));
+  const CommandResult r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped by " << why << " and resumed differs from the unbroken run";
+}
+
+// SIGTERM (a batch system's time limit, `kill`) and SIGHUP (the terminal or
+// ssh session of the run gone) stop the run at its next settle check with
+// exit status 3, keeping the checkpoint and the collision in progress;
+// --resume gives the unbroken run's file.
+void expect_signal_stops_and_resume_gives_the_same_file(int sig, const std::string& name) {
+  TempDir dir("cli_" + name);
   const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
   CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
   ASSERT_EQ(r.rc, 0) << r.out;
 
   const std::string log = dir.file("log.txt");
   const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
-  // once the checkpoint holds 3 projectiles, a little into the next collision
-  const auto t0 = std::chrono::steady_clock::now();
-  bool finished = false;
   int status = 0;
-  while (std::chrono::steady_clock::now() - t0 < std::chrono::seconds(60)) {
-    if (waitpid(pid, &status, WNOHANG) == pid) {
-      finished = true;
-      break;
-    }
-    try {
-      if (fs::exists(out + ".partial.json") && read_json(out + ".partial.json").at("projectiles_used").get<int>() >= 3)
-        break;
-    } catch (const std::exception&) {
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  }
-  ASSERT_FALSE(finished) << "the run finished before its checkpoint held 3 projectiles";
+  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
+      << "the run finished before its checkpoint held 3 projectiles";
   std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(pid, SIGTERM);
+  kill(pid, sig);
   ASSERT_EQ(waitpid(pid, &status, 0), pid);
-  ASSERT_TRUE(WIFEXITED(status)) << "SIGTERM ended the process instead of stopping the growth";
-  EXPECT_EQ(WEXITSTATUS(status), 3);
-  EXPECT_NE(read_bytes(log).find("stopped (SIGTERM) "), std::string::npos) << read_bytes(log);
-  ASSERT_FALSE(fs::exists(out));
-  ASSERT_TRUE(fs::exists(out + ".partial"));
+  EXPECT_NE(read_bytes(log).find("stopped (" + name + ") "), std::string::npos) << read_bytes(log);
+  expect_stopped_and_resumed_to(status, out, ref, name.c_str());
+}
 
-  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+TEST(CliStopInside, SigtermStopsTheRunAndResumeGivesTheSameFile) {
+  expect_signal_stops_and_resume_gives_the_same_file(SIGTERM, "SIGTERM");
+}
+
+TEST(CliStopInside, SighupStopsTheRunAndResumeGivesTheSameFile) {
+  expect_signal_stops_and_resume_gives_the_same_file(SIGHUP, "SIGHUP");
+}
+
+// Under nohup (SIGHUP ignored from the start) a SIGHUP changes nothing: the
+// run goes on to the unbroken run's file.
+TEST(CliStopInside, SighupUnderNohupIsIgnored) {
+  TempDir dir("cli_nohup");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
   ASSERT_EQ(r.rc, 0) << r.out;
-  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped by SIGTERM and resumed differs from the unbroken run";
+  const pid_t pid = testing::spawn_program(
+      {"nohup", DUSTAGG_BINARY, "grow", "--N", "9", "--seed", "12", "--out", out}, dir.file("log.txt"));
+  int status = 0;
+  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
+      << "the run finished before its checkpoint held 3 projectiles (exit " << WEXITSTATUS(status) << ")";
+  kill(pid, SIGHUP);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "SIGHUP ended the process under nohup (signal " << WTERMSIG(status) << ")";
+  EXPECT_EQ(WEXITSTATUS(status), 0) << read_bytes(dir.file("log.txt"));
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+}
+
+// The reader of the run's stderr goes (`dustagg grow ... 2>&1 | tee log` and
+// tee ends, or the script that started it is killed): the run's next write
+// there (a progress line) raises SIGPIPE, which stops the run as SIGTERM does
+// instead of ending the process with the collision in progress lost; the
+// stop message, unwritable, does not end it before its exit status 3.
+TEST(CliStopInside, ABrokenStderrPipeStopsTheRunAndResumeGivesTheSameFile) {
+  TempDir dir("cli_sigpipe");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  int fds[2];
+  ASSERT_EQ(pipe2(fds, O_CLOEXEC), 0);  // the run gets the write end as its stderr, and neither end else
+  const pid_t pid = testing::spawn_program(
+      {DUSTAGG_BINARY, "grow", "--N", "9", "--seed", "12", "--progress-every", "0.001", "--out", out}, "", fds[1]);
+  close(fds[1]);
+  fcntl(fds[0], F_SETFL, O_NONBLOCK);
+  std::string err;
+  const auto drain = [&] {
+    char buf[4096];
+    for (ssize_t n; (n = read(fds[0], buf, sizeof buf)) > 0;) err.append(buf, static_cast<std::size_t>(n));
+  };
+  int status = 0;
+  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, drain))
+      << "the run finished before its checkpoint held 3 projectiles:\n" << err;
+  drain();
+  EXPECT_NE(err.find("in progress"), std::string::npos) << "no progress line read:\n" << err;
+  close(fds[0]);  // the reader goes
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  expect_stopped_and_resumed_to(status, out, ref, "a broken stderr pipe");
 }
 
 // --collision-save-every writes the collision in progress while the run goes

@@ -32,23 +32,35 @@ inline CommandResult run_dustagg(const std::string& args) {
   return {WEXITSTATUS(status), out};
 }
 
+// Starts PROGRAM ARGS... (argv, PROGRAM looked up in PATH if it has no
+// slash) without waiting, stdout to /dev/null and stderr to stderr_path, or,
+// if stderr_fd >= 0, to that descriptor of this process (which stays open
+// here); returns its pid (waitpid it).
+inline pid_t spawn_program(std::vector<std::string> argv_all, const std::string& stderr_path = "/dev/null",
+                           int stderr_fd = -1) {
+  std::vector<char*> argv;
+  for (auto& a : argv_all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
+  if (stderr_fd >= 0)
+    posix_spawn_file_actions_adddup2(&fa, stderr_fd, 2);
+  else
+    posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = 0;
+  const int rc = posix_spawnp(&pid, argv[0], &fa, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&fa);
+  if (rc != 0) throw std::runtime_error("cannot start " + argv_all[0]);
+  return pid;
+}
+
 // Starts `dustagg ARGS...` without waiting, stdout to /dev/null and stderr
 // to stderr_path; returns its pid (waitpid it).
 inline pid_t spawn_dustagg(const std::vector<std::string>& args, const std::string& stderr_path = "/dev/null") {
   std::vector<std::string> all{DUSTAGG_BINARY};
   all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
-  posix_spawn_file_actions_addopen(&fa, 2, stderr_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) throw std::runtime_error("cannot start " + all[0]);
-  return pid;
+  return spawn_program(std::move(all), stderr_path);
 }
 
 // Freezes a spawned run (SIGSTOP) and waits until it is stopped: true, it
