@@ -22,7 +22,8 @@ grow wrote to stderr, less its minute-by-minute "in progress" lines: the
 work log of a growth run in pieces, one block per run. SIGTERM or Ctrl-C to
 this script stops its dustagg grow as one to dustagg does (inside the
 collision, kept; scripts/stop_forwarding.py), with the piece recorded and
-exit status 3.
+exit status 3. Killed outright (SIGKILL), it records nothing, but its
+dustagg grow still stops the same way (on Linux).
 
 Aggregates grown elsewhere (e.g. the aggregates of a fragment library, which
 are grown the same way) are summarised with `--files A.txt B.txt ...`.

@@ -277,6 +277,20 @@ class EnsembleCompareRun(unittest.TestCase):
         proc.send_signal(signal.SIGTERM)
         self.assert_stopped_inside_the_first_run(proc, first, "SIGTERM")
 
+    def test_a_script_killed_outright_stops_its_runs(self):
+        # SIGKILL to the script (no chance to forward a signal): its run, which shares the script's stderr, gets SIGTERM
+        # as its parent-death signal and stops inside its collision as at a SIGTERM, instead of growing on without it
+        proc, first = self.start_study()
+        proc.kill()
+        try:
+            out, err = proc.communicate(timeout=60)  # the run holds the script's stderr open until it ends
+        finally:
+            subprocess.run(["pkill", "-KILL", "-f", f"out {first} "])  # a run still going (the test failed) goes
+        self.assertEqual(proc.returncode, -signal.SIGKILL)
+        self.assertIn("dustagg: stopped (SIGTERM)", err)
+        self.assertTrue(os.path.exists(first + ".partial"), err)
+        self.assertFalse(os.path.exists(os.path.join(self.dir.name, "B_seed001.txt.partial")), err)
+
     def test_a_signal_to_the_whole_process_group_reaches_a_run_once(self):
         # a batch system's SIGTERM at its limit (and Ctrl-C's SIGINT in a terminal) reaches the script and its runs:
         # a run gets that one signal, not a second SIGTERM from the script too, which would end it at once (exit
