@@ -116,6 +116,27 @@ class GrowthBenchmark(unittest.TestCase):
         self.assertRegex(log, r"# session of .*; started at N = 1, stopped at N = \d+\n")
         self.assertIn("dustagg: stopped (SIGTERM)", log)
 
+    def test_a_script_killed_outright_stops_its_growth(self):
+        # SIGKILL to the script: its growth (stderr the script's, /dev/null here: no --session-log) gets SIGTERM as
+        # its parent-death signal and stops, keeping its checkpoint, instead of growing on without the script
+        proc = subprocess.Popen([sys.executable, SCRIPT, "--binary", scripts_support.BINARY, "--seed", "1", "--out",
+                                 self.out, "--sizes", "30"], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        path = os.path.join(self.out, "N30_seed1.txt")
+        deadline = time.monotonic() + 60
+        while not os.path.exists(path + ".partial") and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.005)
+        proc.kill()
+        proc.wait()
+        growth = ["pgrep", "-f", f"out {path} "]
+        deadline = time.monotonic() + 60
+        while subprocess.run(growth, capture_output=True).returncode == 0 and time.monotonic() < deadline:
+            time.sleep(0.05)
+        going = subprocess.run(growth, capture_output=True).returncode == 0
+        subprocess.run(["pkill", "-KILL", "-f", f"out {path} "])  # a growth still going (the test failed) goes
+        self.assertFalse(going, "the growth went on without its script")
+        self.assertTrue(os.path.exists(path + ".partial"))
+        self.assertFalse(os.path.exists(path))
+
     def test_session_log_drops_exactly_the_progress_lines(self):
         # dustagg grow's own progress lines (one every 0.01 s of wall time), not a copy of their format
         p = subprocess.run([scripts_support.BINARY, "grow", "--N", "3", "--seed", "1", "--out",
