@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <optional>
+#include <stdexcept>
 
 #include "cli/growth_sources.hpp"
 #include "cli/stop_signal.hpp"
@@ -220,13 +221,26 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   };
   // --collision-save-every: the same, without stopping, every so often inside
   // a long collision (counted from its start or the last save), so that a
-  // kill (SIGKILL, a crash, a lost node) loses at most that much of it
+  // kill (SIGKILL, a crash, a lost node) loses at most that much of it. A save
+  // that fails (a full disk, a file server gone for a while) only warns: a
+  // failure at any point of it leaves the last save's pair whole
+  // (io/collision_snapshot_file.hpp), the run goes on, and the next save is
+  // tried as due, so the run is not lost for the sake of its insurance.
   if (opt.collision_save_every > 0.0) {
     cb.save.due = [&](const CollisionCheck&) {
       return std::chrono::duration<double>(clock::now() - last_save).count() >= opt.collision_save_every;
     };
     cb.save.write = [&](const CollisionSnapshot& snap) {
-      write_in_progress(snap);
+      try {
+        write_in_progress(snap);
+      } catch (const std::runtime_error& e) {  // a write's failure (a logic_error is a bug: it ends the run)
+        std::fprintf(stderr,
+                     "dustagg: warning: %s could not save collision %u at step %llu (%s); the run goes on (a kill "
+                     "now loses the collision back to its last save that worked, or its start), and tries again "
+                     "in %g s (--collision-save-every)\n",
+                     opt.label.c_str(), snap.index, static_cast<unsigned long long>(snap.steps), e.what(),
+                     opt.collision_save_every);
+      }
       last_save = clock::now();
     };
   }

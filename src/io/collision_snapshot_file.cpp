@@ -87,9 +87,10 @@ std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& 
 }
 
 void remove_collision_snapshot(const std::string& path) {
-  std::filesystem::remove(path + ".json");
-  std::filesystem::remove(path);
-  std::filesystem::remove(next_collision_state(path));
+  std::error_code ignored;  // best effort (see the header)
+  std::filesystem::remove(path + ".json", ignored);
+  std::filesystem::remove(path, ignored);
+  std::filesystem::remove(next_collision_state(path), ignored);
 }
 
 }  // namespace dustagg::io

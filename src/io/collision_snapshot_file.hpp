@@ -43,7 +43,10 @@ struct CollisionSnapshotFile {
 // and nothing else.
 std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& path, std::string& why);
 
-// Removes PATH.json first (no pair is left named), then both states.
+// Removes PATH.json first (no pair is left named), then both states. Best
+// effort: a file that cannot be removed is left, which ends nothing, since a
+// pair left behind belongs to no later checkpoint (its json names the one it
+// was saved beside) and a resume leaves such a pair alone with a message.
 void remove_collision_snapshot(const std::string& path);
 
 }  // namespace dustagg::io

@@ -255,6 +255,26 @@ TEST(CliStopInside, ABrokenStderrPipeStopsTheRunAndResumeGivesTheSameFile) {
   expect_stopped_and_resumed_to(status, out, ref, "a broken stderr pipe");
 }
 
+// A timed save that fails (a full disk, a file server gone for a while; here
+// a directory with a file in it stands where the new state goes, so that
+// every save fails, and its removal at each stage too) only warns: the run
+// goes on to the unbroken run's file and exit status 0, instead of ending
+// with the collision in progress lost for the sake of its insurance.
+TEST(CliStopInside, AFailedTimedSaveWarnsAndTheRunGoesOn) {
+  TempDir dir("cli_failed_save");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string blocker = io::next_collision_state(out + ".partial.collision");
+  fs::create_directories(fs::path(blocker) / "x");
+  r = run_dustagg("grow --N 9 --seed 12 --quiet --collision-save-every 0.01 --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out.substr(0, 2000);
+  EXPECT_NE(r.out.find("dustagg: warning: [grow seed 12] could not save collision "), std::string::npos)
+      << r.out.substr(0, 2000);
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
 // --collision-save-every writes the collision in progress while the run goes
 // on, so that one killed outright (SIGKILL: no chance to save) goes on from
 // the last save: the process is frozen (SIGSTOP) again and again, at any point
