@@ -10,6 +10,29 @@
 
 namespace dustagg::io {
 
+namespace {
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+// A save that stopped between its steps 2 and 3 (a crash, or a rename that
+// failed and was only warned about) left PATH.json naming the state in
+// next_collision_state(PATH): its step 3 is done here, before the next save's
+// step 1 would write over the only state the json names.
+void finish_stopped_save(const std::string& path) {
+  const std::string next = next_collision_state(path);
+  if (!std::filesystem::exists(next)) return;
+  std::string why;
+  const std::optional<CollisionSnapshotFile> f = read_collision_snapshot(path, why);
+  if (f && !(std::filesystem::exists(path) && read_bytes(path) == f->snapshot.state)) rename_over(next, path);
+}
+
+}  // namespace
+
 void write_collision_snapshot(const std::string& path, const CollisionSnapshot& s, nlohmann::ordered_json meta) {
   meta["state_format"] = collision_state_format;
   meta["collision"] = s.index;
@@ -20,21 +43,11 @@ void write_collision_snapshot(const std::string& path, const CollisionSnapshot& 
   meta["state_fingerprint"] = bytes_fingerprint(s.state);
   const std::string text = meta.dump(2) + "\n";
   const std::string next = next_collision_state(path);
+  finish_stopped_save(path);
   write_file_atomically(next, s.state);
   write_file_atomically(path + ".json", text);
   rename_over(next, path);
 }
-
-namespace {
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream bytes;
-  bytes << in.rdbuf();
-  return bytes.str();
-}
-
-}  // namespace
 
 std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& path, std::string& why) {
   namespace fs = std::filesystem;

@@ -13,6 +13,9 @@
 //   3. next_collision_state(PATH) is renamed over PATH.
 // The reader takes whichever of PATH and next_collision_state(PATH) has the
 // fingerprint PATH.json names: after 1 the old PATH, after 2 the new next.
+// A save that finds the pair of one stopped after 2 (a crash, or a failed
+// rename, which a timed save only warns about) does that one's step 3 first,
+// so that its own step 1 never writes over the state the json names.
 #include <optional>
 #include <string>
 

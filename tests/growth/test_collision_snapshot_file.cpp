@@ -4,8 +4,12 @@
 // from two saves (the files each step leaves) and read.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 #include <string>
 
 #include "growth_test_support.hpp"
@@ -97,6 +101,34 @@ TEST(CollisionSnapshotFile, ACrashAfterTheNewJsonLeavesTheNewPair) {
   EXPECT_FALSE(fs::exists(io::next_collision_state(c.p)));
   io::remove_collision_snapshot(c.p);
   EXPECT_FALSE(fs::exists(c.p) || fs::exists(c.p + ".json"));
+}
+
+// A save after one that stopped between its steps 2 and 3 (a crash, or a
+// rename that failed) first finishes that one, so that no point of it leaves
+// the json naming a state that is gone: here its own step 2 fails (a
+// directory where its json's temporary file goes) right after its step 1,
+// which must not have written over the state the json names.
+TEST(CollisionSnapshotFile, ASaveAfterOneStoppedBeforeItsLastRenameLeavesAWholePair) {
+  Crash c;
+  fs::rename(c.new_json, c.p + ".json");  // step 2 of the save of 'b': the json names the state beside PATH
+  char host[256] = "host";
+  if (gethostname(host, sizeof host) != 0) std::snprintf(host, sizeof host, "host");
+  host[sizeof host - 1] = '\0';
+  const fs::path blocker = c.p + ".json.tmp." + host + "." + std::to_string(getpid());  // io/atomic_file.hpp
+  fs::create_directories(blocker / "x");
+  EXPECT_THROW(io::write_collision_snapshot(c.p, snapshot(3000, 'c'), {}), std::runtime_error);
+  fs::remove_all(blocker);
+  std::string why;
+  const auto f = read(c.p, why);
+  ASSERT_TRUE(f) << why << " (the save of 'c' wrote its state over the one the json names)";
+  EXPECT_EQ(f->snapshot.steps, 2000u);
+  EXPECT_EQ(f->snapshot.state, std::string(4096, 'b'));
+  // and the next save goes through
+  io::write_collision_snapshot(c.p, snapshot(4000, 'd'), {});
+  const auto g = read(c.p, why);
+  ASSERT_TRUE(g) << why;
+  EXPECT_EQ(g->snapshot.steps, 4000u);
+  EXPECT_FALSE(fs::exists(io::next_collision_state(c.p)));
 }
 
 TEST(CollisionSnapshotFile, AStateNeitherFileHoldsIsRefusedWithTheReason) {
