@@ -273,7 +273,15 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   try {
     res.state = grow(plan, g.engine, g.collision, cb, std::move(resume), going_on ? &going_on->snapshot : nullptr);
   } catch (const CollisionPaused& p) {
-    write_in_progress(p.snapshot);
+    try {
+      write_in_progress(p.snapshot);
+    } catch (const std::runtime_error& e) {  // an error (exit 1), but one that says what is kept
+      throw std::runtime_error("stopped (" + pause_reason.value_or("asked to") + ") in collision " +
+                               std::to_string(p.snapshot.index) + ", which could not be saved (" + e.what() +
+                               "); the checkpoint " + partial + " is kept: the same command" +
+                               (opt.resume ? "" : " with --resume") +
+                               " goes on from it (inside that collision from its last save that worked, if any)");
+    }
     throw GrowthStopped("stopped (" + pause_reason.value_or("asked to") + ") in collision " +
                         std::to_string(p.snapshot.index) + " of " + std::to_string(plan.C - 1) + ", at step " +
                         std::to_string(p.snapshot.steps) + " of its attempt " + std::to_string(p.snapshot.attempt + 1) +

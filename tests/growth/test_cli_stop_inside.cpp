@@ -275,6 +275,39 @@ TEST(CliStopInside, AFailedTimedSaveWarnsAndTheRunGoesOn) {
   EXPECT_FALSE(fs::exists(out + ".partial"));
 }
 
+// A stop whose save of the collision in progress fails is an error (exit
+// status 1) that says the checkpoint is kept, and --resume goes on from it
+// to the unbroken run's file once the save's way is clear.
+TEST(CliStopInside, AStopThatCannotSaveItsCollisionSaysWhatIsKept) {
+  TempDir dir("cli_stop_unsaved");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string blocker = io::next_collision_state(out + ".partial.collision");
+  fs::create_directories(fs::path(blocker) / "x");
+  const std::string log = dir.file("log.txt");
+  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
+  int status = 0;
+  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
+      << "the run finished before its checkpoint held 3 projectiles";
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, SIGTERM);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 1);
+  const std::string err = read_bytes(log);
+  EXPECT_NE(err.find("dustagg: error: stopped (SIGTERM) in collision "), std::string::npos) << err;
+  EXPECT_NE(err.find(", which could not be saved (cannot rename "), std::string::npos) << err;
+  EXPECT_NE(err.find("the checkpoint " + out + ".partial is kept: the same command with --resume goes on from it"),
+            std::string::npos)
+      << err;
+  ASSERT_TRUE(fs::exists(out + ".partial"));
+  fs::remove_all(blocker);
+  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+}
+
 // --collision-save-every writes the collision in progress while the run goes
 // on, so that one killed outright (SIGKILL: no chance to save) goes on from
 // the last save: the process is frozen (SIGSTOP) again and again, at any point
