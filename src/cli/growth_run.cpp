@@ -69,6 +69,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   GrowthPlan plan = g.plan;
   const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
   if (library) plan.library = &*library;
+  prepare_output_path(g.output);  // the last check of the configuration: it may make a directory
 
   std::optional<GrowthState> resume;
   double wall_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
@@ -295,6 +296,23 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   if (g.snapshots && keep_stages)
     io::write_library_stages(g.output + ".stages.txt", res.stages, g.engine.density);
   return res;
+}
+
+void prepare_output_path(const std::string& output) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path name = fs::path(output).filename();
+  if (fs::is_directory(output, ec) || name.empty() || name == "." || name == "..")
+    throw ConfigError("output.path", "\"" + output + "\"", "a directory: give the aggregate's file, e.g. " +
+                                                           (fs::path(output) / "aggregate.txt").string());
+  const fs::path dir = fs::path(output).parent_path();
+  if (dir.empty()) return;  // the working directory
+  if (fs::exists(dir, ec) && !fs::is_directory(dir, ec))
+    throw ConfigError("output.path", "\"" + output + "\"", "its directory " + dir.string() + " is a file");
+  fs::create_directories(dir, ec);  // nothing if it is there; two array tasks may make it at once
+  if (ec && !fs::is_directory(dir))
+    throw ConfigError("output.path", "\"" + output + "\"",
+                      "cannot make its directory " + dir.string() + ": " + ec.message());
 }
 
 void remove_checkpoint(const std::string& output) {

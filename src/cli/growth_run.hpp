@@ -96,6 +96,14 @@ struct GrowthStopped : std::runtime_error {
 // returned as it is (finished_before).
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages);
 
+// Makes sure the growth can write `output` (output.path) before it starts
+// (run_growth calls it once the rest of the configuration is read),
+// so that no run of days fails at its first write or its last: a
+// ConfigError if it names a directory, or its directory is not one or
+// cannot be made; a directory that is missing (`--out cas_M15/seed_3.txt`)
+// is made, with its parents.
+void prepare_output_path(const std::string& output);
+
 // Removes the checkpoint of the growth into `output` (OUT.partial, its .json
 // and .stages, the previous one, OUT.partial.prev and its .json, and the
 // collision in progress, OUT.partial.collision, its .json and .next).

@@ -242,6 +242,33 @@ TEST(CliGrow, OutputPathsAreTakenAsTheyAre) {
   EXPECT_NE(r.out.find("from 1 to 10000000"), std::string::npos) << r.out;
 }
 
+// An output path the growth could not write is a configuration error before
+// the growth starts, not a failed write after days (a directory: at its
+// last write): a directory, a directory's name with a slash, one whose
+// directory is a file. A missing directory is made, with its parents, but not
+// for a configuration that fails otherwise.
+TEST(CliGrow, AnOutputPathThatCannotBeWrittenIsRefusedBeforeTheGrowth) {
+  TempDir dir("cli_out_path");
+  const std::string file = dir.file("plain.txt");
+  std::ofstream(file) << "x\n";
+  for (const std::string& bad : {dir.path().string(), dir.file("d") + "/", file + "/x.txt"}) {
+    const CommandResult r = run_dustagg("grow --N 2 --seed 1 --quiet --out '" + bad + "'");
+    EXPECT_EQ(r.rc, 2) << bad << ":\n" << r.out;
+    EXPECT_NE(r.out.find("'output.path': \"" + bad + "\""), std::string::npos) << r.out;
+  }
+  EXPECT_FALSE(fs::exists(dir.file("d")));
+  EXPECT_FALSE(fs::exists(dir.path().string() + ".partial"));
+  const std::string nested = dir.file("a/b/agg.txt");
+  CommandResult r = run_dustagg("grow --seed 1 --quiet --N 10 --M 2 --library " + dir.file("none") + " --out " + nested);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find(dir.file("none")), std::string::npos) << r.out;
+  EXPECT_FALSE(fs::exists(dir.file("a"))) << "a failed configuration made the output's directory";
+  r = run_dustagg("grow --N 2 --seed 1 --quiet --out " + nested);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_TRUE(fs::exists(nested));
+  EXPECT_TRUE(fs::exists(nested + ".json"));
+}
+
 // A state or library file with a value that cannot be what was written (a
 // non-finite velocity, a body id that is not a whole number >= -1, stages that
 // do not count up one by one) is refused naming the file, line and column.
