@@ -59,7 +59,11 @@ void run(const LibraryArgs& a) {
   if (g.plan.mode != GrowthMode::collisions)
     throw ConfigError("growth.mode", "\"sticking\"", "a fragment library is grown by collisions");
   namespace fs = std::filesystem;
-  fs::create_directories(a.dir);
+  std::error_code made;
+  fs::create_directories(a.dir, made);
+  if (!fs::is_directory(a.dir))
+    throw ConfigError("dir", "\"" + a.dir + "\"",
+                      "the library's directory, which cannot be made" + (made ? ": " + made.message() : std::string()));
   nlohmann::ordered_json meta;
   meta["program"] = "dustagg";
   meta["count"] = a.count;  // of the last run on this directory

@@ -267,6 +267,11 @@ TEST(CliGrow, AnOutputPathThatCannotBeWrittenIsRefusedBeforeTheGrowth) {
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_TRUE(fs::exists(nested));
   EXPECT_TRUE(fs::exists(nested + ".json"));
+  // the same for a library's directory
+  r = run_dustagg("library " + file + " --size 3 --count 1 --quiet");
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("'dir': \"" + file + "\" (the library's directory, which cannot be made"), std::string::npos)
+      << r.out;
 }
 
 // A state or library file with a value that cannot be what was written (a
