@@ -5,6 +5,7 @@
 #include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 #include <string_view>
@@ -211,6 +212,8 @@ AggregateText parse_aggregate_text(std::istream& in, const std::string& name) {
 }
 
 AggregateText read_aggregate_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw AggregateFileError(path, 0, "is a directory, not a file");
   std::ifstream in(path);
   if (!in) throw AggregateFileError(path, 0, "cannot open file");
   return parse_aggregate_text(in, path);

@@ -109,4 +109,10 @@ TEST(AggregateReader, MissingFile) {
     EXPECT_EQ(std::string(e.what()), "/nonexistent/agg.txt: cannot open file");
     EXPECT_EQ(e.line(), 0u);
   }
+  try {  // a directory opens as a stream on Linux, and only its reads fail
+    read_aggregate_text("/");
+    FAIL() << "no error";
+  } catch (const AggregateFileError& e) {
+    EXPECT_EQ(std::string(e.what()), "/: is a directory, not a file");
+  }
 }
