@@ -210,8 +210,8 @@ else:
 sub(r'\| 300 \| (in progress \(2 seeds|seed 1: \d+ s = ).*?\n',
     f"| 300 | {measured} | {V['rnd_s']} s = {V['rnd_d']} days ({V['p10']}-{V['p90']} days) | {V['cv']} | {ranks} | {ratios} |\n")
 # the model against the growths: in progress, or for seed 1 finished (its q(k) then cover seed 2's collisions to N = 300)
-than = lambda model, *extrapolated: 'more' if float(model) > max(map(float, extrapolated)) else (
-    'less' if float(model) < min(map(float, extrapolated)) else 'within')
+than = lambda model, *extrapolated: 'more than' if float(model) > max(map(float, extrapolated)) else (
+    'less than' if float(model) < min(map(float, extrapolated)) else 'within')
 if FIN[2]:
     sub(r'- (Seed 1, finished, took|Seed 1 took).*?\n  \(Seed 2\'s CPU includes',
         f"- Seed 1 took **{V['tot1']} days** and seed 2 **{V['tot2']} days**; the model gives\n"
@@ -222,7 +222,7 @@ elif FIN[1]:
         f"- Seed 1, finished, took **{V['tot1']} days**; the model gives **{V['model1']} days** for\n"
         f"  its radii. For seed 2, in progress, it expects **{V['model2']} days** in all, "
         f"{than(V['model2'], V['tot2lo'], V['tot2hi'])}\n"
-        f"  than the extrapolation per sphere in motion ({V['tot2']} days); for its\n"
+        f"  the extrapolation per sphere in motion ({V['tot2']} days); for its\n"
         f"  collisions past N = {n2} it takes q from seed 1's (the moving mean above).\n"
         f"  (Seed 2's CPU includes")
 else:
