@@ -143,6 +143,15 @@ TEST(CliStopInside, AForeignCollisionFileIsLeftAloneAndTheCollisionRunsAgain) {
   EXPECT_EQ(read_bytes(out + ".b"), read_bytes(ref));
 }
 
+// Grows the unbroken run of the growth these tests stop (N = 9, seed 12)
+// into DIR/ref.txt; returns that path.
+std::string grow_reference(const TempDir& dir) {
+  const std::string ref = dir.file("ref.txt");
+  const CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
+  EXPECT_EQ(r.rc, 0) << r.out;
+  return ref;
+}
+
 // Waits until the spawned run's checkpoint holds 3 projectiles (a little into
 // the next collision), calling poll() between looks; false if the run ended
 // before (status then has its wait status).
@@ -181,9 +190,7 @@ void expect_stopped_and_resumed_to(int status, const std::string& out, const std
 // --resume gives the unbroken run's file.
 void expect_signal_stops_and_resume_gives_the_same_file(int sig, const std::string& name) {
   TempDir dir("cli_" + name);
-  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
 
   const std::string log = dir.file("log.txt");
   const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
@@ -209,9 +216,7 @@ TEST(CliStopInside, SighupStopsTheRunAndResumeGivesTheSameFile) {
 // run goes on to the unbroken run's file.
 TEST(CliStopInside, SighupUnderNohupIsIgnored) {
   TempDir dir("cli_nohup");
-  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
   const pid_t pid = testing::spawn_program(
       {"nohup", DUSTAGG_BINARY, "grow", "--N", "9", "--seed", "12", "--out", out}, dir.file("log.txt"));
   int status = 0;
@@ -231,9 +236,7 @@ TEST(CliStopInside, SighupUnderNohupIsIgnored) {
 // stop message, unwritable, does not end it before its exit status 3.
 TEST(CliStopInside, ABrokenStderrPipeStopsTheRunAndResumeGivesTheSameFile) {
   TempDir dir("cli_sigpipe");
-  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
   int fds[2];
   ASSERT_EQ(pipe2(fds, O_CLOEXEC), 0);  // the run gets the write end as its stderr, and neither end else
   const pid_t pid = testing::spawn_program(
@@ -262,12 +265,10 @@ TEST(CliStopInside, ABrokenStderrPipeStopsTheRunAndResumeGivesTheSameFile) {
 // with the collision in progress lost for the sake of its insurance.
 TEST(CliStopInside, AFailedTimedSaveWarnsAndTheRunGoesOn) {
   TempDir dir("cli_failed_save");
-  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
   const std::string blocker = io::next_collision_state(out + ".partial.collision");
   fs::create_directories(fs::path(blocker) / "x");
-  r = run_dustagg("grow --N 9 --seed 12 --quiet --collision-save-every 0.01 --out " + out);
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --collision-save-every 0.01 --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out.substr(0, 2000);
   EXPECT_NE(r.out.find("dustagg: warning: [grow seed 12] could not save collision "), std::string::npos)
       << r.out.substr(0, 2000);
@@ -280,9 +281,7 @@ TEST(CliStopInside, AFailedTimedSaveWarnsAndTheRunGoesOn) {
 // to the unbroken run's file once the save's way is clear.
 TEST(CliStopInside, AStopThatCannotSaveItsCollisionSaysWhatIsKept) {
   TempDir dir("cli_stop_unsaved");
-  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
   const std::string blocker = io::next_collision_state(out + ".partial.collision");
   fs::create_directories(fs::path(blocker) / "x");
   const std::string log = dir.file("log.txt");
@@ -303,7 +302,7 @@ TEST(CliStopInside, AStopThatCannotSaveItsCollisionSaysWhatIsKept) {
       << err;
   ASSERT_TRUE(fs::exists(out + ".partial"));
   fs::remove_all(blocker);
-  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  const CommandResult r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(read_bytes(out), read_bytes(ref));
 }
@@ -317,9 +316,7 @@ TEST(CliStopInside, AStopThatCannotSaveItsCollisionSaysWhatIsKept) {
 // that pair's step to the unbroken run's file.
 TEST(CliStopInside, AKilledRunGoesOnFromTheLastTimedSave) {
   TempDir dir("cli_sigkill");
-  const std::string ref = dir.file("ref.txt"), out = dir.file("k.txt");
-  CommandResult r = run_dustagg("grow --N 9 --seed 12 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
 
   const std::string collision = out + ".partial.collision";
   const pid_t pid = testing::spawn_dustagg(
@@ -350,7 +347,7 @@ TEST(CliStopInside, AKilledRunGoesOnFromTheLastTimedSave) {
   ASSERT_TRUE(WIFSIGNALED(status));
   ASSERT_FALSE(fs::exists(out));
 
-  r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  const CommandResult r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("going on with collision " + std::to_string(saved_collision) + " from step " +
                        std::to_string(saved_steps) + " "),
