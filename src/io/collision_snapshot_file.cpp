@@ -28,7 +28,7 @@ void finish_stopped_save(const std::string& path) {
   if (!std::filesystem::exists(next)) return;
   std::string why;
   const std::optional<CollisionSnapshotFile> f = read_collision_snapshot(path, why);
-  if (f && !(std::filesystem::exists(path) && read_bytes(path) == f->snapshot.state)) rename_over(next, path);
+  if (f && f->state_file == next) rename_over(next, path);
 }
 
 }  // namespace
@@ -76,17 +76,16 @@ std::optional<CollisionSnapshotFile> read_collision_snapshot(const std::string& 
   const std::size_t bytes = j.at("state_bytes").get<std::size_t>();
   const std::string print = j.at("state_fingerprint").get<std::string>();
   CollisionSnapshotFile f;
-  bool found = false;
   for (const std::string& candidate : {path, next}) {  // see the header: after a crash, either
     if (!fs::exists(candidate)) continue;
     std::string state = read_bytes(candidate);
     if (state.size() == bytes && bytes_fingerprint(state) == print) {
       f.snapshot.state = std::move(state);
-      found = true;
+      f.state_file = candidate;
       break;
     }
   }
-  if (!found) {
+  if (f.state_file.empty()) {
     why = path + " is not the state its json names (" + std::to_string(bytes) +
           " bytes and its fingerprint; neither is " + next + "): torn, or another file";
     return std::nullopt;

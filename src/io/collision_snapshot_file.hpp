@@ -38,6 +38,7 @@ void write_collision_snapshot(const std::string& path, const CollisionSnapshot& 
 struct CollisionSnapshotFile {
   CollisionSnapshot snapshot;
   nlohmann::json meta;  // all of PATH.json
+  std::string state_file;  // the one of PATH and next_collision_state(PATH) that held the state
 };
 
 // Nothing if PATH.json is missing, or both PATH and next_collision_state(PATH).
