@@ -171,6 +171,18 @@ bool wait_for_three_projectiles(pid_t pid, const std::string& out, int& status, 
   return true;
 }
 
+// Starts the growth into out (stderr to log), sends it sig a little after
+// its checkpoint holds 3 projectiles, and waits for it: its wait status in
+// status.
+void run_and_signal(const std::string& out, const std::string& log, int sig, int& status) {
+  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
+  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
+      << "the run finished before its checkpoint held 3 projectiles";
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  kill(pid, sig);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+}
+
 // The run was stopped with exit status 3, keeping the checkpoint (and the
 // collision in progress); --resume gives the unbroken run's file ref.
 void expect_stopped_and_resumed_to(int status, const std::string& out, const std::string& ref, const char* why) {
@@ -193,13 +205,8 @@ void expect_signal_stops_and_resume_gives_the_same_file(int sig, const std::stri
   const std::string ref = grow_reference(dir), out = dir.file("k.txt");
 
   const std::string log = dir.file("log.txt");
-  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
   int status = 0;
-  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
-      << "the run finished before its checkpoint held 3 projectiles";
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(pid, sig);
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_NO_FATAL_FAILURE(run_and_signal(out, log, sig, status));
   EXPECT_NE(read_bytes(log).find("stopped (" + name + ") "), std::string::npos) << read_bytes(log);
   expect_stopped_and_resumed_to(status, out, ref, name.c_str());
 }
@@ -285,13 +292,8 @@ TEST(CliStopInside, AStopThatCannotSaveItsCollisionSaysWhatIsKept) {
   const std::string blocker = io::next_collision_state(out + ".partial.collision");
   fs::create_directories(fs::path(blocker) / "x");
   const std::string log = dir.file("log.txt");
-  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, log);
   int status = 0;
-  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
-      << "the run finished before its checkpoint held 3 projectiles";
-  std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  kill(pid, SIGTERM);
-  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_NO_FATAL_FAILURE(run_and_signal(out, log, SIGTERM, status));
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 1);
   const std::string err = read_bytes(log);
