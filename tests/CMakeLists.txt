@@ -27,6 +27,8 @@ dustagg_test(metrics DEPS dustagg_metrics dustagg_io)
 add_dependencies(test_metrics dustagg)
 dustagg_test(growth DEPS dustagg_io dustagg_growth dustagg_experiments nlohmann_json::nlohmann_json)
 add_dependencies(test_growth dustagg)
+# the stop signals' own test (tests/growth/test_stop_signals.cpp): the one piece of the command line tested in-process
+target_sources(test_growth PRIVATE ${PROJECT_SOURCE_DIR}/src/cli/stop_signal.cpp)
 dustagg_test(weld DEPS dustagg_io dustagg_growth dustagg_experiments nlohmann_json::nlohmann_json)
 add_dependencies(test_weld dustagg)
 

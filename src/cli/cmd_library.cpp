@@ -11,6 +11,7 @@
 #include "cli/commands.hpp"
 #include "cli/growth_run.hpp"
 #include "cli/stop_options.hpp"
+#include "cli/stop_signal.hpp"
 #include "core/error.hpp"
 #include "core/rng.hpp"
 #include "io/atomic_file.hpp"
@@ -96,6 +97,11 @@ void run(const LibraryArgs& a) {
   const auto stop_before = GrowthRunOptions::TimeLimit::from_now(a.stop_before);
   const auto stop_at = GrowthRunOptions::TimeLimit::from_now(a.stop_at);
   const std::uint64_t base_seed = g.plan.seed;
+  // Between the growths too (measuring an aggregate's stages, writing it) a
+  // stop signal stops the library, before its next aggregate: each growth's
+  // own StopSignals nests in this one.
+  const StopSignals signals;
+  long written = 0;  // aggregates this run put in the library
   for (long k = 0; k < a.count; ++k) {
     if (a.only != 0 && k + 1 != a.only) continue;
     const std::string path = io::library_aggregate_path(a.dir, static_cast<std::size_t>(k));
@@ -105,6 +111,10 @@ void run(const LibraryArgs& a) {
       remove_growth_files(path + ".final");
       continue;
     }
+    if (const int sig = StopSignals::received())
+      throw GrowthStopped(std::string("stopped (") + signal_name(sig) + ") before aggregate " + std::to_string(k + 1) +
+                          " of " + std::to_string(a.count) + " (" + std::to_string(written) + " put in " + a.dir +
+                          " by this run): the same command grows those still missing");
     io::GrowthConfig gk = g;
     std::uint64_t mix = base_seed * 0x9E3779B97F4A7C15ULL + static_cast<std::uint64_t>(k);
     gk.plan.seed = splitmix64(mix);  // aggregate k's own stream
@@ -141,6 +151,7 @@ void run(const LibraryArgs& a) {
     io::write_library_stages(path, r.stages, g.engine.density);
     // only now that aggregate k is in the library: a run killed before this resumes from the checkpoint
     remove_growth_files(gk.output);
+    ++written;
   }
 }
 

@@ -1,10 +1,15 @@
 #include "cli/stop_signal.hpp"
 
+#include <pthread.h>
+
+#include <initializer_list>
+
 namespace dustagg::cli {
 namespace {
 
 volatile std::sig_atomic_t received_signal = 0;  // the first of them
 volatile std::sig_atomic_t pipe_broken = 0;  // a SIGPIPE came (first or not)
+int living = 0;  // StopSignals alive (main thread only)
 
 extern "C" void on_stop_signal(int sig) {
   if (received_signal == 0) received_signal = sig;
@@ -25,7 +30,8 @@ void handle(int sig, int flags, bool keep_ignored, struct sigaction& old) {
 
 }  // namespace
 
-StopSignals::StopSignals() {
+StopSignals::StopSignals() : outer_(living++ == 0) {
+  if (!outer_) return;
   received_signal = 0;
   pipe_broken = 0;
   // SA_RESETHAND: a second signal takes the default action, the process ends
@@ -33,9 +39,18 @@ StopSignals::StopSignals() {
   handle(SIGINT, SA_RESETHAND, false, old_int_);
   handle(SIGHUP, SA_RESETHAND, true, old_hup_);
   handle(SIGPIPE, 0, true, old_pipe_);
+  // last: one pending already comes now, to the handler
+  sigset_t stop;
+  sigemptyset(&stop);
+  for (const int sig : {SIGTERM, SIGINT, SIGHUP, SIGPIPE}) sigaddset(&stop, sig);
+  pthread_sigmask(SIG_UNBLOCK, &stop, &old_mask_);
 }
 
 StopSignals::~StopSignals() {
+  --living;
+  if (!outer_) return;
+  // first: one blocked before stays pending, not taking the old action here
+  pthread_sigmask(SIG_SETMASK, &old_mask_, nullptr);
   sigaction(SIGTERM, &old_term_, nullptr);
   sigaction(SIGINT, &old_int_, nullptr);
   sigaction(SIGHUP, &old_hup_, nullptr);

@@ -14,7 +14,13 @@
 //   StopSignals goes, so that the stop message (which then fails to write,
 //   EPIPE) does not end the process before its exit status 3. Ignored when
 //   the StopSignals was made, it stays ignored: writes fail, the run goes on.
-// The previous handlers come back when it goes.
+// A stop signal blocked when the StopSignals was made (a launcher's thread
+// that had them blocked started the run: the mask is inherited) is unblocked
+// while it lives, so that one sent then or pending already stops the run.
+// The previous handlers and signal mask come back when it goes.
+// StopSignals nest: one made while another lives (a growth of `dustagg
+// library`, which holds its own between aggregates) does nothing, and the
+// signal received under the outer one stays received.
 #include <csignal>
 
 namespace dustagg::cli {
@@ -26,11 +32,14 @@ class StopSignals {
   StopSignals(const StopSignals&) = delete;
   StopSignals& operator=(const StopSignals&) = delete;
 
-  // The signal received since construction (0: none; the first if several).
+  // The signal received since the outermost living one was made (0: none;
+  // the first if several).
   static int received();
 
  private:
+  bool outer_;  // the outermost: it alone handles the signals
   struct sigaction old_term_{}, old_int_{}, old_hup_{}, old_pipe_{};
+  sigset_t old_mask_{};
 };
 
 // The signal's name ("SIGTERM", "SIGINT", "SIGHUP", "SIGPIPE", or "a signal").

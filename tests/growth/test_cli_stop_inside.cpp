@@ -381,5 +381,52 @@ TEST(CliStopInside, LibraryStoppedInsideCollisionsMakesTheSameLibrary) {
   EXPECT_FALSE(fs::exists(b + ".final.partial.collision"));
 }
 
+// A stop signal that was blocked when the run started (a launcher's thread
+// with it blocked: the mask is inherited) and already pending stops the run
+// as soon as it can take it, inside collision 1; before, it stayed pending
+// and the run went on to the end (exit 0).
+TEST(CliStopInside, AStopSignalPendingAtTheStartStopsTheRun) {
+  TempDir dir("cli_pending");
+  const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
+  CommandResult r = run_dustagg("grow --N 6 --seed 11 --quiet --out " + ref);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = testing::run_dustagg_with_pending(SIGTERM, {"grow", "--N", "6", "--seed", "11", "--quiet", "--out", out});
+  ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("stopped (SIGTERM) in collision 1 of 5, at step "), std::string::npos) << r.out;
+  r = run_dustagg("grow --N 6 --seed 11 --quiet --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped at once and resumed differs from the unbroken run";
+}
+
+// `dustagg library` takes a stop signal between its growths too (measuring
+// an aggregate's stages, writing it): it stops before the next aggregate,
+// exit status 3, and the same command makes the same library. Here the
+// signal is pending at the start, so it stops before the first aggregate it
+// would grow (aggregate 1 there already); before, it stayed pending and the
+// library was grown to the end.
+TEST(CliStopInside, LibraryStopsBetweenAggregatesAndGoesOnToTheSameLibrary) {
+  TempDir dir("cli_lib_between");
+  const std::string ref = dir.file("ref"), lib = dir.file("lib");
+  CommandResult r = run_dustagg("library " + ref + " --count 3 --size 3 --seed 5 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = run_dustagg("library " + lib + " --count 3 --size 3 --seed 5 --quiet --only 1");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  r = testing::run_dustagg_with_pending(SIGTERM, {"library", lib, "--count", "3", "--size", "3", "--seed", "5"});
+  ASSERT_EQ(r.rc, 3) << r.out;
+  EXPECT_NE(r.out.find("exists, kept"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("stopped (SIGTERM) before aggregate 2 of 3 (0 put in " + lib +
+                       " by this run): the same command grows those still missing"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(io::library_aggregate_path(lib, 1))) << r.out;
+  EXPECT_FALSE(fs::exists(io::library_aggregate_path(lib, 1) + ".final.partial")) << "a growth was begun";
+  r = run_dustagg("library " + lib + " --count 3 --size 3 --seed 5 --quiet");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const std::string a = io::library_aggregate_path(ref, k), b = io::library_aggregate_path(lib, k);
+    EXPECT_EQ(read_bytes(b), read_bytes(a)) << "library aggregate " << k + 1 << " differs from the unbroken one";
+  }
+}
+
 }  // namespace
 }  // namespace dustagg

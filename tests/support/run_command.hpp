@@ -5,8 +5,10 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdio>
 #include <memory>
 #include <stdexcept>
@@ -30,6 +32,45 @@ inline CommandResult run_dustagg(const std::string& args) {
   while (fgets(buf.data(), buf.size(), p)) out += buf.data();
   const int status = pclose(p);
   return {WEXITSTATUS(status), out};
+}
+
+// Runs `dustagg ARGS...` (stdout and stderr captured) with the signal sig
+// blocked and already pending when it starts, as when the launcher had it
+// blocked (a thread's mask is inherited) and it was sent before the run could
+// take it. rc: the exit status, or 128 + the signal that ended it.
+inline CommandResult run_dustagg_with_pending(int sig, const std::vector<std::string>& args) {
+  std::vector<std::string> all{DUSTAGG_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  int fd[2];
+  if (pipe(fd) != 0) throw std::runtime_error("no pipe");
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("cannot fork");
+  if (pid == 0) {  // async-signal-safe calls only
+    dup2(fd[1], 1);
+    dup2(fd[1], 2);
+    close(fd[0]);
+    close(fd[1]);
+    sigset_t s;
+    sigemptyset(&s);
+    sigaddset(&s, sig);
+    sigprocmask(SIG_BLOCK, &s, nullptr);
+    kill(getpid(), sig);  // pending, and so across execv
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  close(fd[1]);
+  std::string out;
+  std::array<char, 4096> buf{};
+  for (ssize_t n; (n = read(fd[0], buf.data(), buf.size())) != 0;)
+    if (n > 0) out.append(buf.data(), static_cast<std::size_t>(n));
+    else if (errno != EINTR) break;
+  close(fd[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return {WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status), out};
 }
 
 // Starts PROGRAM ARGS... (argv, PROGRAM looked up in PATH if it has no
