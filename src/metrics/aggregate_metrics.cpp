@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "core/constants.hpp"
 #include "metrics/coordination.hpp"
@@ -60,7 +61,18 @@ StructureMetrics compute_metrics(const std::vector<Vec3>& x, const std::vector<d
 
   m.asymmetry = asymmetry(mp.alpha, m.warnings);
   m.stretch = stretch(mp.alpha, m.warnings);
-  m.coordination = mean_coordination(x, r);
+  const ContactCensus census = contact_census(x, r);
+  m.coordination = x.empty() ? 0.0 : 2.0 * static_cast<double>(census.contacts) / static_cast<double>(x.size());
+  if (census.engulfing > 0) {
+    std::string w = std::to_string(census.engulfing);
+    w += " pair(s) of spheres overlap so far that the centre of one lies inside the other (the first: spheres ";
+    w += std::to_string(census.first_i + 1);
+    w += " and ";
+    w += std::to_string(census.first_j + 1);
+    w += ", counting from 1 in the input's order; a row written twice?): each sphere is counted whole, so the "
+         "volume, a_eff and the porosities are off (P_abc may be < 0)";
+    m.warnings.push_back(std::move(w));
+  }
   const DraineConstraint d = draine_constraint(m.asymmetry, m.P_abc);
   m.draine_threshold = d.threshold;
   m.draine_margin = d.margin;

@@ -7,6 +7,12 @@
 // ~1e-15 relative for positions printed with 17 digits, ~1e-10 for ~10 digits)
 // count as touching, while gaps of a nanometre on a micron grain do not.
 // Pair search: cell list (cell side 2 r_max (1 + tol)), O(N log N).
+// The same pass finds pairs that overlap so far that the centre of one lies
+// inside the other (|x_i - x_j| < max(r_i, r_j)): no contact of a grown
+// aggregate comes near that (its overlaps are a small fraction of a radius),
+// but a row written twice or spheres placed on top of each other do, and
+// every metric counts each sphere whole (SPEC section 7), so the volume,
+// a_eff and the porosities of such a set are off (P_abc may be < 0).
 #include <cstddef>
 #include <span>
 
@@ -15,6 +21,15 @@
 namespace dustagg::metrics {
 
 inline constexpr double kContactTolerance = 1e-9;
+
+struct ContactCensus {
+  std::size_t contacts = 0;  // unordered pairs in contact
+  std::size_t engulfing = 0;  // of them, pairs with one centre inside the other sphere
+  std::size_t first_i = 0, first_j = 0;  // the engulfing pair with the smallest (i, j), i < j (if any)
+};
+
+ContactCensus contact_census(std::span<const Vec3> x, std::span<const double> r,
+                             double relative_tolerance = kContactTolerance);
 
 // Number of unordered pairs in contact.
 std::size_t count_contacts(std::span<const Vec3> x, std::span<const double> r,

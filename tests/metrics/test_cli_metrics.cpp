@@ -170,3 +170,34 @@ TEST(CliMetrics, RealisticFileMatchesLibraryAndIsUnitFree) {
   EXPECT_NEAR(j["coordination"].get<double>(), m.coordination, 1e-12);
   EXPECT_NEAR(j["a_eff"].get<double>(), 1e-4 * m.a_eff, 1e-13);
 }
+
+// A row written twice (the sphere on top of itself) is named in a warning:
+// each sphere is counted whole, so the porosities are off. A grown
+// aggregate (its contacts overlap by a small fraction of a radius) has none.
+TEST(CliMetrics, ASphereOnTopOfAnotherIsWarnedOf) {
+  const auto dir = std::filesystem::temp_directory_path() / "dustagg_metrics_twice";
+  std::filesystem::create_directories(dir);
+  const auto twice = dir / "chain3_twice.txt";
+  {
+    std::ofstream out(twice);
+    out << "# x y z r\n-2 0 0 1\n0 0 0 1\n2 0 0 1\n0 0 0 1\n";
+  }
+  const auto r = run(std::string("'") + twice.string() + "' --format json");
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.err.find("chain3_twice.txt: 1 pair(s) of spheres overlap so far that the centre of one lies inside "
+                       "the other (the first: spheres 2 and 4,"),
+            std::string::npos)
+      << r.err;
+  const auto j = nlohmann::json::parse(r.out)[0];
+  int overlap_warnings = 0;  // beside those of a set too small for a fractal dimension
+  for (const auto& w : j["warnings"]) overlap_warnings += w.get<std::string>().find("overlap so far") != std::string::npos;
+  EXPECT_EQ(overlap_warnings, 1) << j["warnings"];
+  // the two coincident spheres: 2 + 3 contacts (each touches both ends, and its twin)
+  EXPECT_DOUBLE_EQ(j["coordination"].get<double>(), 2.0 * 5.0 / 4.0);
+  std::filesystem::remove_all(dir);
+
+  const auto grown = run(std::string("'") + DUSTAGG_SOURCE_DIR +
+                         "/results/validation/N10_near0.01_vs_fixed/A_seed001.txt' --format json");
+  ASSERT_EQ(grown.rc, 0) << grown.err;
+  EXPECT_EQ(grown.err.find("overlap so far"), std::string::npos) << grown.err;
+}

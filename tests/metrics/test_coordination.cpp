@@ -60,3 +60,38 @@ TEST(Coordination, FarOutliersDoNotBreakTheCellGrid) {
   const std::vector<Vec3> y{{0, 0, 0}, {2, 0, 0}, {-1e30, 5, 5}};
   EXPECT_EQ(count_contacts(y, std::vector<double>{1, 1, 1}), 1u);
 }
+
+TEST(Coordination, CensusFindsPairsWithACentreInsideTheOtherSphere) {
+  // Unit spheres at distance d: one centre inside the other when d < 1.
+  const auto census_at = [](double d, double r2) {
+    return contact_census(std::vector<Vec3>{{0, 0, 0}, {d, 0, 0}}, std::vector<double>{1.0, r2});
+  };
+  for (double d : {0.0, 0.5, 0.999}) {
+    const ContactCensus c = census_at(d, 1.0);
+    EXPECT_EQ(c.contacts, 1u) << d;
+    EXPECT_EQ(c.engulfing, 1u) << d;
+  }
+  for (double d : {1.0, 1.5, 1.999}) EXPECT_EQ(census_at(d, 1.0).engulfing, 0u) << d;  // deep, but not that deep
+  // Unequal radii: the small sphere's centre inside the big one (d < 1), not
+  // the big one's inside the small one (d < 0.1): the larger radius decides.
+  EXPECT_EQ(census_at(0.95, 0.1).engulfing, 1u);
+  EXPECT_EQ(census_at(1.05, 0.1).engulfing, 0u);
+  EXPECT_EQ(census_at(1.05, 0.1).contacts, 1u);
+  // A 10-sphere chain with rows 7 and 3 (1-based: 8 and 4) repeated at the
+  // end: two such pairs, the first by index (3, 10), i.e. (2, 10) from 0.
+  auto s = test_shapes::chain(10);
+  s.x.push_back(s.x[7]);
+  s.r.push_back(s.r[7]);
+  s.x.push_back(s.x[2]);
+  s.r.push_back(s.r[2]);
+  const ContactCensus c = contact_census(s.x, s.r);
+  EXPECT_EQ(c.engulfing, 2u);
+  EXPECT_EQ(c.first_i, 2u);
+  EXPECT_EQ(c.first_j, 11u);
+  // each repeat touches its twin and the twin's two neighbours: 9 + 2 x 3
+  EXPECT_EQ(c.contacts, 9u + 6u);
+  EXPECT_EQ(c.contacts, count_contacts(s.x, s.r));
+  // A grown-like aggregate (ballistic sticking: touching, never overlapping) has none.
+  const auto b = test_shapes::ballistic_aggregate(400, 12);
+  EXPECT_EQ(contact_census(b.x, b.r).engulfing, 0u);
+}
