@@ -26,8 +26,8 @@ interrupted study resumes; runs go `--jobs` at a time. `--stop-at SECONDS` ends
 the study at a time (a batch job's limit): the runs stop inside their
 collisions, keeping them, and the same command goes on from there. A run
 stopped otherwise (SIGTERM to it) also ends the study: no run starts after it.
-So does SIGTERM or SIGINT to this script (`kill PID`, Ctrl-C, a batch
-system's limit): the runs going stop the same way, keeping their collisions
+So does SIGTERM, SIGINT or SIGHUP to this script (`kill PID`, Ctrl-C, a batch
+system's limit, its terminal gone; SIGHUP not under nohup): the runs going stop the same way, keeping their collisions
 (reached by the signal themselves, or sent SIGTERM 5 s later if not:
 scripts/stop_forwarding.py), and the script exits with status 3. A variant can instead
 be read from aggregates grown elsewhere (`--a-files` / `--b-files`, a path

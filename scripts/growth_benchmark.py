@@ -19,8 +19,8 @@ file starts with where the growth started), from which
 With `--session-log LOG` the run also appends to LOG a header line (when,
 the binary, the host, the note, N at its start and stop) and what dustagg
 grow wrote to stderr, less its minute-by-minute "in progress" lines: the
-work log of a growth run in pieces, one block per run. SIGTERM or Ctrl-C to
-this script stops its dustagg grow as one to dustagg does (inside the
+work log of a growth run in pieces, one block per run. SIGTERM, Ctrl-C or a
+hang-up (SIGHUP, not under nohup) to this script stops its dustagg grow as one to dustagg does (inside the
 collision, kept; scripts/stop_forwarding.py), with the piece recorded and
 exit status 3. Killed outright (SIGKILL), it records nothing, but its
 dustagg grow still stops the same way (on Linux).

@@ -1,11 +1,13 @@
 """A signal to a study script stops the dustagg runs it started, as it stops a run started alone.
 
-dustagg grow stops at SIGTERM or SIGINT inside its collision, keeping it (exit status 3), and a second signal of the
+dustagg grow stops at SIGTERM or SIGINT (and SIGHUP, SIGPIPE) inside its collision, keeping it (exit status 3), and a second signal of the
 same kind ends it at once, losing the collision in progress. A batch system's SIGTERM at its limit, and a terminal's
 Ctrl-C, reach a script and its runs both; `kill PID` reaches the script alone, whose runs would go on without it.
 So after `install()` a SIGTERM or SIGINT to the script sets `STOPPED` (no run starts after it) and, if a run it
 started with `run()` is still going FORWARD_AFTER_S later (the signal did not reach it), sends it SIGTERM. A
-second signal to the script ends the script at once (the default action).
+second signal to the script ends the script at once (the default action). A hang-up (SIGHUP: the terminal or ssh
+session of the script has gone) does the same, so that the script still records what its runs did, unless SIGHUP was
+ignored when the script started (`nohup`): then it stays ignored, as it does in the runs.
 
 A script killed outright (SIGKILL, the OOM killer), which has no chance to forward anything, still stops its runs: on
 Linux each run is started with SIGTERM as its parent-death signal (prctl PR_SET_PDEATHSIG), so that it stops as at a
@@ -61,19 +63,26 @@ def _forward():
                 proc.send_signal(signal.SIGTERM)
 
 
+_handled = []  # the signals install() handles
+
+
 def _on_signal(sig, frame):
     STOPPED.set()
-    signal.signal(signal.SIGTERM, signal.SIG_DFL)
-    signal.signal(signal.SIGINT, signal.SIG_DFL)
+    for s in _handled:
+        signal.signal(s, signal.SIG_DFL)
     timer = threading.Timer(FORWARD_AFTER_S, _forward)
     timer.daemon = True  # the script need not wait for it once its runs have stopped
     timer.start()
 
 
 def install():
-    """Handle SIGTERM and SIGINT to this script as the module says (call from the main thread)."""
-    signal.signal(signal.SIGTERM, _on_signal)
-    signal.signal(signal.SIGINT, _on_signal)
+    """Handle SIGTERM, SIGINT and SIGHUP (unless it is ignored: nohup) to this script as the module says (call from
+    the main thread)."""
+    _handled[:] = [signal.SIGTERM, signal.SIGINT]
+    if hasattr(signal, "SIGHUP") and signal.getsignal(signal.SIGHUP) != signal.SIG_IGN:
+        _handled.append(signal.SIGHUP)
+    for s in _handled:
+        signal.signal(s, _on_signal)
 
 
 def run(cmd, stderr_line=None):

@@ -96,17 +96,40 @@ class GrowthBenchmark(unittest.TestCase):
         self.assertEqual(pieces[-1][0], "5")
         self.assertEqual(len([line for line in r.stdout.splitlines() if re.match(r"\| [35] \|", line)]), 2)
 
-    def test_sigterm_to_the_script_alone_stops_its_growth(self):
-        # `kill PID` of the script: the growth it started is sent SIGTERM (5 s later) and stops, keeping its
-        # checkpoint; the session log has the run's header and dustagg's stop line
+    def start_and_signal(self, sig, nohup=False):
+        """The script growing N = 30, sent sig (to it alone) once the growth's checkpoint is there; the script's
+        process, its growth's path. nohup: started with SIGHUP ignored."""
+        preexec = (lambda: signal.signal(signal.SIGHUP, signal.SIG_IGN)) if nohup else None
         proc = subprocess.Popen([sys.executable, SCRIPT, "--binary", scripts_support.BINARY, "--seed", "1", "--out",
                                  self.out, "--sizes", "30", "--session-log", self.log],
-                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, preexec_fn=preexec)
         path = os.path.join(self.out, "N30_seed1.txt")
         deadline = time.monotonic() + 60
         while not os.path.exists(path + ".partial") and proc.poll() is None and time.monotonic() < deadline:
             time.sleep(0.005)
+        proc.send_signal(sig)
+        return proc, path
+
+    def test_sigterm_to_the_script_alone_stops_its_growth(self):
+        # `kill PID` of the script: the growth it started is sent SIGTERM (5 s later) and stops, keeping its
+        # checkpoint; the session log has the run's header and dustagg's stop line
+        self.check_stopped_by(signal.SIGTERM)
+
+    def test_sighup_to_the_script_stops_its_growth_the_same_way(self):
+        # the script's terminal gone: before, the script died at once and its session log lacked the piece
+        self.check_stopped_by(signal.SIGHUP)
+
+    def test_sighup_under_nohup_is_ignored(self):
+        proc, path = self.start_and_signal(signal.SIGHUP, nohup=True)
+        time.sleep(1.0)
+        going = proc.poll() is None
         proc.send_signal(signal.SIGTERM)
+        out, err = proc.communicate(timeout=120)
+        self.assertTrue(going, f"the script ended at a SIGHUP under nohup: {err}")
+        self.assertEqual(proc.returncode, 3, err)
+
+    def check_stopped_by(self, sig):
+        proc, path = self.start_and_signal(sig)
         out, err = proc.communicate(timeout=120)
         self.assertEqual(proc.returncode, 3, err)
         self.assertIn("growth_benchmark: N = 30 stopped (a time limit or a signal)", err)
