@@ -124,8 +124,11 @@ void run_metrics(const MetricsArgs& args) {
   // Read and measure every file before printing anything: a bad file stops
   // the command without a partial table.
   std::vector<Row> rows;
+  if (std::count(args.files.begin(), args.files.end(), "-") > 1)
+    throw ConfigError("files", "\"-\"", "standard input can be read once: give '-' at most once");
   for (const std::string& f : args.files) {
-    const io::AggregateText agg = io::read_aggregate_text(f);
+    // '-': standard input (another program's output, piped in)
+    const io::AggregateText agg = f == "-" ? io::parse_aggregate_text(std::cin, "stdin") : io::read_aggregate_text(f);
     // a stage file stacks every stage of a growth: measured as one aggregate
     // it would be all of them at once, overlapping
     if (std::find(agg.columns.begin(), agg.columns.end(), "stage") != agg.columns.end())
@@ -153,7 +156,7 @@ void add_metrics_command(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "metrics",
       "structure metrics of aggregate files (dustagg's own '# x y z r ...' files or plain 'x y z r' text)");
-  sub->add_option("files", args->files, "aggregate files, one output row each")->required();
+  sub->add_option("files", args->files, "aggregate files, one output row each ('-': standard input)")->required();
   sub->add_option("--format", args->format, "output format")
       ->check(CLI::IsMember({"table", "csv", "json"}))
       ->capture_default_str();

@@ -201,3 +201,28 @@ TEST(CliMetrics, ASphereOnTopOfAnotherIsWarnedOf) {
   ASSERT_EQ(grown.rc, 0) << grown.err;
   EXPECT_EQ(grown.err.find("overlap so far"), std::string::npos) << grown.err;
 }
+
+// '-' reads the aggregate from standard input (another program's output
+// piped in): the same row as the file, named '-'; a bad line is reported as
+// stdin's; '-' twice is refused.
+TEST(CliMetrics, ADashReadsStandardInput) {
+  const std::string file = data + "dimer_plain.txt";
+  const auto from_file = run(std::string("'") + file + "' --format csv");
+  const auto piped = run(std::string("- --format csv <'") + file + "'");
+  ASSERT_EQ(from_file.rc, 0) << from_file.err;
+  ASSERT_EQ(piped.rc, 0) << piped.err;
+  const auto a = split(from_file.out, '\n'), b = split(piped.out, '\n');
+  ASSERT_EQ(a.size(), 2u);
+  ASSERT_EQ(b.size(), 2u);
+  EXPECT_EQ(b[0], a[0]);
+  EXPECT_EQ(b[1], std::string("-") + a[1].substr(a[1].find(',')));
+  const auto bad_file = std::filesystem::temp_directory_path() / "dustagg_metrics_bad_stdin.txt";
+  std::ofstream(bad_file) << "0 0 0 1\n2 0 0 -1\n";
+  const auto bad = run(std::string("- <'") + bad_file.string() + "'");
+  std::filesystem::remove(bad_file);
+  EXPECT_EQ(bad.rc, 1);
+  EXPECT_NE(bad.err.find("stdin:2: column 4 ('r'): radius -1 must be finite and > 0"), std::string::npos) << bad.err;
+  const auto twice = run("- - <'" + file + "'");
+  EXPECT_EQ(twice.rc, 2);
+  EXPECT_NE(twice.err.find("standard input can be read once"), std::string::npos) << twice.err;
+}
