@@ -46,7 +46,8 @@ inline void add_stop_options(CLI::App* sub, std::optional<double>& after, std::o
   sub->add_option("--stop-at", at,
                   "stop at SECONDS of wall time, inside a collision if need be, keeping the checkpoint and the "
                   "collision in progress (OUT.partial.collision; exit status 3): --resume goes on from that step, "
-                  "and the result is the same as without stopping. SIGTERM and SIGINT stop the same way at once")
+                  "and the result is the same as without stopping. SIGTERM, SIGINT, SIGHUP (unless under nohup) "
+                  "and a broken stderr pipe stop the same way at once")
       ->type_name("SECONDS")
       ->check(detail::seconds_validator());
 }
