@@ -3,12 +3,13 @@
 - The docs are its fixed point: run with the label of the cost model's last history row and the dates of the
   latest host's row, it rewrites README.md, results/growth_benchmark.md and the cost model's N300.txt byte for byte.
   So every number it carries agrees with the data, and every pattern it looks for still matches the text.
-- Without seed 2's last piece, the docs say where the growth then stood (its N, its CPU time), not where it stands.
+- A finished growth whose pieces file lacks its last piece (so that it does not end at the growth's N) stops it
+  before any file is written.
 - A pattern that no longer matches stops it before any file is written.
-- A finished seed 1 is written as finished (its CPU time, "Finished at N = ..", the N = 300 section's account of the
-  runs), and that text is again its fixed point.
-- Both seeds finished are written as finished (their CPU times, the N = 300 section's heading and seed 2's account of
-  its runs, the commands on the finished file), and that text is again its fixed point.
+- Both seeds finished are written as finished (their CPU times, "Finished at N = ..", the N = 300 section's heading
+  and account of the runs, the commands on the finished files), and that text is again its fixed point. (Both
+  growths finished on 2026-12-25, and the docs are in that form since. The forms for a seed in progress, which the
+  script wrote while the growths ran, were tested on the data of then: this file at commit c4fbbcb.)
 - A finished seed 2 with seed 1 in progress (its text is not written) stops it with a message that says so, before any
   file is written.
 
@@ -117,19 +118,21 @@ class UpdateN300Numbers(unittest.TestCase):
         os.remove(base + ".partial.json")
         self.assertIn("Finished at N = ", self.pieces(k))
 
-    def test_the_numbers_follow_the_pieces(self):
-        # seed 2's last piece dropped (seed 2 is in progress, whether seed 1 is or not)
+    def test_a_finished_growth_whose_pieces_end_short_stops_it_before_writing(self):
+        for k in (1, 2):
+            if os.path.exists(os.path.join(self.root, f"{K}/N300_seed{k}.txt.partial")):
+                self.finish(k)
         path = os.path.join(self.root, f"{K}/N300_seed2.txt.pieces.tsv")
-        lines = [l for l in read(self.root, path).splitlines(keepends=True) if l.strip() and not l.startswith("#")]
-        n_before, cpu_before, _ = read_pieces(path)[-2]
+        lines = read(self.root, path).splitlines(keepends=True)
+        last = max(i for i, l in enumerate(lines) if l.strip() and not l.startswith("#"))
         with open(path, "w") as f:
-            f.writelines(lines[:-1])
-        self.assertIn(f"At N = {n_before}:", self.pieces(2))
+            f.writelines(lines[:last] + lines[last + 1:])  # seed 2's last piece dropped
+        before = {p: read(self.root, p) for p in DOCS}
         r = self.update()
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        self.assertIn(f"N = {n_before} so far", read(self.root, "README.md"))
-        md = read(self.root, "results/growth_benchmark.md")
-        self.assertIn(f"; seed 2: {cpu_before:.0f} s to N = {n_before},", md)
+        self.assertNotEqual(r.returncode, 0)
+        self.assertIn("seed 2's file is the finished one, but its pieces do not end at its N", r.stderr)
+        for p in DOCS:
+            self.assertEqual(read(self.root, p), before[p], f"{p} was written")
 
     def test_a_pattern_that_no_longer_matches_stops_it_before_writing(self):
         md = os.path.join(self.root, "results/growth_benchmark.md")
@@ -144,27 +147,6 @@ class UpdateN300Numbers(unittest.TestCase):
         self.assertIn("Summary", r.stderr)
         for p in DOCS:
             self.assertEqual(read(self.root, p), before[p], f"{p} was written")
-
-    def test_a_finished_seed_1_is_written_as_finished(self):
-        self.skip_while_a_growth_runs()  # (its second run would not be the first's fixed point)
-        if os.path.exists(os.path.join(self.root, f"{K}/N300_seed1.txt.partial")):
-            self.finish(1)
-        m = re.search(r"Finished at N = (\d+): (\d+) s of CPU \(([\d.]+) days\)", self.pieces(1))
-        n, cpu, days = m.groups()
-        r = self.update()
-        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
-        readme, md = read(self.root, "README.md"), read(self.root, "results/growth_benchmark.md")
-        self.assertIn(f"(one growth took {days} days; the other,", readme)
-        self.assertIn(f"| 300 | 2, seed 2 in progress | seed 1: **{cpu} s = {days} days** (finished); seed 2: ", md)
-        self.assertIn(f"| 300 | seed 1: {cpu} s = {days} days; seed 2 in progress", md)
-        self.assertIn(f"- Seed 1, finished, took **{days} days**; the model gives", md)
-        self.assertIn("**The defaults to N = 300, seed 1, finished on ", md)
-        self.assertIn(f" UTC, when it reached N = {n} (aggregate\n`N300_seed1.txt`", md)
-        self.assertIn("scripts/eta_backtest.py $R/partial/kinetic/N300_seed1.txt $R/", md)
-        seed1 = md[md.index("Pieces of `N300_seed1.txt`"):md.index("Pieces of `N300_seed2.txt`")]
-        self.assertIn(f"\nFinished at N = {n}: {cpu} s of CPU", seed1)
-        self.assertNotIn("\nAt N = ", seed1)
-        self.assert_a_second_run_changes_nothing()  # the finished form is its fixed point
 
     def test_both_seeds_finished_are_written_as_finished(self):
         self.skip_while_a_growth_runs()
@@ -183,6 +165,12 @@ class UpdateN300Numbers(unittest.TestCase):
         self.assertIn(f"| 300 | seed 1: {cpu1} s = {days1} days; seed 2: {cpu2} s = {days2} days |", md)
         self.assertIn(f"- Seed 1 took **{days1} days** and seed 2 **{days2} days**; the model gives", md)
         self.assertIn(f"and its whole growth\n  took {days2} days (model: ", md)
+        self.assertIn("**The defaults to N = 300, seed 1, finished on ", md)
+        self.assertIn(f" UTC, when it reached N = {n1} (aggregate\n`N300_seed1.txt`", md)
+        self.assertIn("scripts/eta_backtest.py $R/partial/kinetic/N300_seed1.txt $R/partial/kinetic/N300_seed2.txt ", md)
+        seed1 = md[md.index("Pieces of `N300_seed1.txt`"):md.index("Pieces of `N300_seed2.txt`")]
+        self.assertIn(f"\nFinished at N = {n1}: {cpu1} s of CPU", seed1)
+        self.assertNotIn("\nAt N = ", seed1)
         self.assertIn("\n## The defaults at N = 300\n", md)
         self.assertIn("**Seed 2, finished on ", md)
         self.assertIn(f"`N300_seed2.txt.pieces.tsv`; it reached N = {n2} on ", md)
