@@ -17,24 +17,24 @@ namespace {
 
 using cli::StopSignals;
 
-extern "C" void counting_handler(int) {}
+extern "C" void known_handler(int) {}
 
-// SIGTERM's handler is counting_handler for the test, the old one after.
+// SIGTERM's handler is known_handler for the test, the old one after.
 struct KnownTermHandler {
   struct sigaction old {};
   KnownTermHandler() {
     struct sigaction sa {};
-    sa.sa_handler = counting_handler;
+    sa.sa_handler = known_handler;
     sigemptyset(&sa.sa_mask);
     sigaction(SIGTERM, &sa, &old);
   }
   ~KnownTermHandler() { sigaction(SIGTERM, &old, nullptr); }
 };
 
-bool term_handler_is_counting() {
+bool term_handler_is_known() {
   struct sigaction now {};
   sigaction(SIGTERM, nullptr, &now);
-  return now.sa_handler == counting_handler;
+  return now.sa_handler == known_handler;
 }
 
 TEST(StopSignals, ANestedOneNeitherForgetsTheSignalNorTakesTheHandlersAway) {
@@ -42,19 +42,19 @@ TEST(StopSignals, ANestedOneNeitherForgetsTheSignalNorTakesTheHandlersAway) {
   {
     const StopSignals outer;
     EXPECT_EQ(StopSignals::received(), 0);
-    EXPECT_FALSE(term_handler_is_counting());
-    raise(SIGINT);  // between two growths of a library
-    EXPECT_EQ(StopSignals::received(), SIGINT);
+    EXPECT_FALSE(term_handler_is_known());
+    { const StopSignals inner; }  // a growth of the library, gone
+    EXPECT_FALSE(term_handler_is_known()) << "a nested one gave the old handler back";
+    raise(SIGTERM);  // between two growths of a library
+    EXPECT_EQ(StopSignals::received(), SIGTERM);
     {
       const StopSignals inner;  // the next growth's
-      EXPECT_EQ(StopSignals::received(), SIGINT) << "the nested one forgot the signal";
+      EXPECT_EQ(StopSignals::received(), SIGTERM) << "the nested one forgot the signal";
+      raise(SIGINT);
     }
-    EXPECT_EQ(StopSignals::received(), SIGINT);
-    { const StopSignals inner; }
-    raise(SIGTERM);  // after a nested one went: still the outer one's handler
-    EXPECT_EQ(StopSignals::received(), SIGINT) << "the first signal names the stop";
+    EXPECT_EQ(StopSignals::received(), SIGTERM) << "the first signal names the stop";
   }
-  EXPECT_TRUE(term_handler_is_counting()) << "the old SIGTERM handler did not come back";
+  EXPECT_TRUE(term_handler_is_known()) << "the old SIGTERM handler did not come back";
   const StopSignals next;
   EXPECT_EQ(StopSignals::received(), 0) << "a new outermost one starts afresh";
 }
