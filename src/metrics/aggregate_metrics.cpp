@@ -62,7 +62,7 @@ StructureMetrics compute_metrics(const std::vector<Vec3>& x, const std::vector<d
   m.asymmetry = asymmetry(mp.alpha, m.warnings);
   m.stretch = stretch(mp.alpha, m.warnings);
   const ContactCensus census = contact_census(x, r);
-  m.coordination = x.empty() ? 0.0 : 2.0 * static_cast<double>(census.contacts) / static_cast<double>(x.size());
+  m.coordination = mean_coordination(census.contacts, x.size());
   if (census.engulfing > 0) {
     std::string w = std::to_string(census.engulfing);
     w += " pair(s) of spheres overlap so far that the centre of one lies inside the other (the first: spheres ";

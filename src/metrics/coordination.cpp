@@ -35,8 +35,7 @@ std::size_t count_contacts(std::span<const Vec3> x, std::span<const double> r, d
 }
 
 double mean_coordination(std::span<const Vec3> x, std::span<const double> r, double relative_tolerance) {
-  if (x.empty()) return 0.0;
-  return 2.0 * static_cast<double>(count_contacts(x, r, relative_tolerance)) / static_cast<double>(x.size());
+  return mean_coordination(count_contacts(x, r, relative_tolerance), x.size());
 }
 
 }  // namespace dustagg::metrics

@@ -39,4 +39,9 @@ std::size_t count_contacts(std::span<const Vec3> x, std::span<const double> r,
 double mean_coordination(std::span<const Vec3> x, std::span<const double> r,
                          double relative_tolerance = kContactTolerance);
 
+// The same from a count already made: 2 contacts / n (0 for n = 0).
+inline double mean_coordination(std::size_t contacts, std::size_t n) {
+  return n == 0 ? 0.0 : 2.0 * static_cast<double>(contacts) / static_cast<double>(n);
+}
+
 }  // namespace dustagg::metrics
