@@ -387,13 +387,12 @@ TEST(CliStopInside, LibraryStoppedInsideCollisionsMakesTheSameLibrary) {
 // and the run went on to the end (exit 0).
 TEST(CliStopInside, AStopSignalPendingAtTheStartStopsTheRun) {
   TempDir dir("cli_pending");
-  const std::string ref = dir.file("ref.txt"), out = dir.file("s.txt");
-  CommandResult r = run_dustagg("grow --N 6 --seed 11 --quiet --out " + ref);
-  ASSERT_EQ(r.rc, 0) << r.out;
-  r = testing::run_dustagg_with_pending(SIGTERM, {"grow", "--N", "6", "--seed", "11", "--quiet", "--out", out});
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
+  CommandResult r =
+      testing::run_dustagg_with_pending(SIGTERM, {"grow", "--N", "9", "--seed", "12", "--quiet", "--out", out});
   ASSERT_EQ(r.rc, 3) << r.out;
-  EXPECT_NE(r.out.find("stopped (SIGTERM) in collision 1 of 5, at step "), std::string::npos) << r.out;
-  r = run_dustagg("grow --N 6 --seed 11 --quiet --resume --out " + out);
+  EXPECT_NE(r.out.find("stopped (SIGTERM) in collision 1 of 8, at step "), std::string::npos) << r.out;
+  r = run_dustagg("grow --N 9 --seed 12 --quiet --resume --out " + out);
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped at once and resumed differs from the unbroken run";
 }

@@ -34,16 +34,29 @@ inline CommandResult run_dustagg(const std::string& args) {
   return {WEXITSTATUS(status), out};
 }
 
+// `dustagg ARGS...` as an argument vector.
+inline std::vector<std::string> dustagg_argv(const std::vector<std::string>& args) {
+  std::vector<std::string> all{DUSTAGG_BINARY};
+  all.insert(all.end(), args.begin(), args.end());
+  return all;
+}
+
+// Pointers into ARGV's strings, null-terminated, for exec and posix_spawn
+// (valid while ARGV lives unchanged).
+inline std::vector<char*> c_argv(std::vector<std::string>& argv) {
+  std::vector<char*> p;
+  for (auto& a : argv) p.push_back(a.data());
+  p.push_back(nullptr);
+  return p;
+}
+
 // Runs `dustagg ARGS...` (stdout and stderr captured) with the signal sig
 // blocked and already pending when it starts, as when the launcher had it
 // blocked (a thread's mask is inherited) and it was sent before the run could
 // take it. rc: the exit status, or 128 + the signal that ended it.
 inline CommandResult run_dustagg_with_pending(int sig, const std::vector<std::string>& args) {
-  std::vector<std::string> all{DUSTAGG_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (auto& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  std::vector<std::string> all = dustagg_argv(args);
+  const std::vector<char*> argv = c_argv(all);
   int fd[2];
   if (pipe(fd) != 0) throw std::runtime_error("no pipe");
   const pid_t pid = fork();
@@ -79,9 +92,7 @@ inline CommandResult run_dustagg_with_pending(int sig, const std::vector<std::st
 // here); returns its pid (waitpid it).
 inline pid_t spawn_program(std::vector<std::string> argv_all, const std::string& stderr_path = "/dev/null",
                            int stderr_fd = -1) {
-  std::vector<char*> argv;
-  for (auto& a : argv_all) argv.push_back(a.data());
-  argv.push_back(nullptr);
+  const std::vector<char*> argv = c_argv(argv_all);
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
   posix_spawn_file_actions_addopen(&fa, 1, "/dev/null", O_WRONLY, 0);
@@ -99,9 +110,7 @@ inline pid_t spawn_program(std::vector<std::string> argv_all, const std::string&
 // Starts `dustagg ARGS...` without waiting, stdout to /dev/null and stderr
 // to stderr_path; returns its pid (waitpid it).
 inline pid_t spawn_dustagg(const std::vector<std::string>& args, const std::string& stderr_path = "/dev/null") {
-  std::vector<std::string> all{DUSTAGG_BINARY};
-  all.insert(all.end(), args.begin(), args.end());
-  return spawn_program(std::move(all), stderr_path);
+  return spawn_program(dustagg_argv(args), stderr_path);
 }
 
 // Freezes a spawned run (SIGSTOP) and waits until it is stopped: true, it
