@@ -55,8 +55,8 @@ void run(const GrowArgs& a) {
   opt.stop_at = GrowthRunOptions::TimeLimit::from_now(a.stop_at);
   opt.config = to_json(cfg.resolved());
   const GrowthRunResult r = run_growth(g, opt, g.snapshots);
+  remove_checkpoint(g.output);  // also one that a run killed right after writing the output left
   if (r.finished_before) return;
-  remove_checkpoint(g.output);
   if (!a.quiet)
     std::fprintf(stderr, "%s wrote %s (+ .json): N = %zu in %.1f s\n", opt.label.c_str(), g.output.c_str(),
                  r.state.aggregate.size(), r.wall_seconds);

@@ -80,6 +80,15 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                                          " of an unfinished run: continue it with --resume, or remove " + partial +
                                          " and its .json to start again");
   if (opt.resume) cp = load_checkpoint(partial, opt, g.engine.density);
+  if (cp)
+    if (auto done = finished_after(*cp, stages_partial, g, opt, keep_stages)) {
+      if (!opt.quiet)
+        std::fprintf(stderr,
+                     "%s %s is finished already (N = %zu): nothing to do (--resume); its checkpoint %s, which the "
+                     "run that finished it had no time to remove, goes\n",
+                     opt.label.c_str(), g.output.c_str(), done->state.aggregate.size(), cp->path.c_str());
+      return std::move(*done);
+    }
   if (opt.resume && !cp)
     if (auto done = load_finished(g, opt, keep_stages)) {
       if (!opt.quiet)

@@ -93,7 +93,9 @@ struct GrowthStopped : std::runtime_error {
 // too, calls remove_checkpoint: a crash before then resumes from it. Without
 // opt.resume an existing checkpoint is an error (it is never overwritten);
 // with it, a finished growth of the same configuration at g.output is
-// returned as it is (finished_before).
+// returned as it is (finished_before), also beside the checkpoint of its last
+// stage but one that a run killed before its remove_checkpoint left
+// (finished_after, growth_sources.hpp): the caller removes that checkpoint.
 GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& opt, bool keep_stages);
 
 // Makes sure the growth can write `output` (output.path) before it starts

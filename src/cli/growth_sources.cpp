@@ -1,11 +1,14 @@
 #include "cli/growth_sources.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <vector>
 
 #include "core/byte_stream.hpp"
 #include "core/error.hpp"
+#include "growth/projectile.hpp"
 #include "io/aggregate_file.hpp"
 #include "io/collision_snapshot_file.hpp"
 #include "io/growth_records.hpp"
@@ -132,8 +135,12 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
   }
 }
 
-std::optional<GrowthRunResult> load_finished(const io::GrowthConfig& g, const GrowthRunOptions& opt,
-                                             bool keep_stages) {
+namespace {
+
+// The finished growth of this configuration at the output path, or nothing
+// if what is there is not finished (or of another N); of another
+// configuration, a ConfigError.
+std::optional<Checkpoint> finished_state(const io::GrowthConfig& g, const GrowthRunOptions& opt) {
   namespace fs = std::filesystem;
   if (!fs::exists(g.output) || !fs::exists(g.output + ".json")) return std::nullopt;
   {
@@ -141,12 +148,50 @@ std::optional<GrowthRunResult> load_finished(const io::GrowthConfig& g, const Gr
     const nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
     if (j.is_discarded() || !j.value("complete", false)) return std::nullopt;
   }
-  if (keep_stages && !fs::exists(g.output + ".stages.txt")) return std::nullopt;
   Checkpoint cp = load_state(g.output, opt, g.engine.density, Source::finished);
   if (cp.state.projectiles_used != g.plan.C) return std::nullopt;
+  return cp;
+}
+
+}  // namespace
+
+std::optional<GrowthRunResult> load_finished(const io::GrowthConfig& g, const GrowthRunOptions& opt,
+                                             bool keep_stages) {
+  if (keep_stages && !std::filesystem::exists(g.output + ".stages.txt")) return std::nullopt;
+  std::optional<Checkpoint> done = finished_state(g, opt);
+  if (!done) return std::nullopt;
   GrowthRunResult res;
-  res.state = std::move(cp.state);
+  res.state = std::move(done->state);
   if (keep_stages) res.stages = io::read_library_aggregate(g.output + ".stages.txt");
+  res.finished_before = true;
+  return res;
+}
+
+std::optional<GrowthRunResult> finished_after(const Checkpoint& cp, const std::string& stages_path,
+                                              const io::GrowthConfig& g, const GrowthRunOptions& opt,
+                                              bool keep_stages) {
+  if (cp.state.projectiles_used + 1 != g.plan.C) return std::nullopt;
+  std::optional<Checkpoint> done;
+  try {
+    done = finished_state(g, opt);
+  } catch (const ConfigError&) {  // another configuration's: the checkpoint's run replaces it, as it would have
+    return std::nullopt;
+  }
+  if (!done) return std::nullopt;
+  const std::vector<CollisionRecord>& before = cp.state.records;
+  const std::vector<CollisionRecord>& after = done->state.records;
+  if (after.size() != before.size() + 1 || !std::equal(before.begin(), before.end(), after.begin()))
+    return std::nullopt;  // not the growth that went on from this checkpoint
+  GrowthRunResult res;
+  if (keep_stages) {
+    if (std::filesystem::exists(g.output + ".stages.txt")) {
+      res.stages = io::read_library_aggregate(g.output + ".stages.txt");
+    } else {  // not written (output.snapshots off, as in a library): the checkpoint's and the last one
+      res.stages = checkpointed_stages(cp.path, stages_path, cp.state, false);
+      res.stages.stages.push_back(stage_projectile(done->state.aggregate));
+    }
+  }
+  res.state = std::move(done->state);
   res.finished_before = true;
   return res;
 }

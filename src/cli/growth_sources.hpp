@@ -52,6 +52,18 @@ std::optional<Checkpoint> load_checkpoint(const std::string& partial, const Grow
 std::optional<GrowthRunResult> load_finished(const io::GrowthConfig& g, const GrowthRunOptions& opt,
                                              bool keep_stages);
 
+// With --resume and the checkpoint cp of the stage before the last one: the
+// finished growth at the output path that the run which made cp wrote, when
+// that run was killed after writing it and before removing cp (a library
+// measures the stages in between, for seconds). It must be of this
+// configuration and go on from cp (the same collision records up to cp's
+// stage); otherwise nothing, and the growth goes on from cp as before. Its
+// stages, when kept, come from OUT.stages.txt, or else are cp's
+// (stages_path) and its own last state.
+std::optional<GrowthRunResult> finished_after(const Checkpoint& cp, const std::string& stages_path,
+                                              const io::GrowthConfig& g, const GrowthRunOptions& opt,
+                                              bool keep_stages);
+
 // The growth to continue with --extend: it must exist and be smaller than the plan.
 Checkpoint load_extension(const std::string& path, const GrowthRunOptions& opt, const GrowthPlan& plan,
                           double density);

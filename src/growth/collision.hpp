@@ -76,6 +76,8 @@ struct CollisionRecord {
   std::uint32_t contacts = 0;     // overlapping pairs at the end
   bool settled = false;           // stopped by the settle criterion (false: ran to max_time)
   double dt = 0.0;                // [s]
+
+  friend bool operator==(const CollisionRecord&, const CollisionRecord&) = default;
 };
 
 // Called at every settle check (settle_criterion.hpp), in fixed mode too.

@@ -504,6 +504,54 @@ TEST(CliGrow, ResumingAFinishedGrowthDoesNothing) {
   EXPECT_EQ(read_bytes(snap + ".stages.txt"), stages);
 }
 
+// A run killed after writing its output and before removing its checkpoint
+// (of the stage before the last) leaves both. --resume takes the output as
+// it is: it grows nothing again (at N = 300 the last collision is an hour),
+// and the checkpoint goes. A checkpoint beside an output of another
+// configuration is resumed as before, and the output replaced.
+TEST(CliGrow, ResumingBesideTheCheckpointAFinishedRunLeftGrowsNothingAgain) {
+  TempDir dir("cli_resume_left_checkpoint");
+  const std::string out = dir.file("s.txt"), kept = dir.file("kept");
+  const std::string args = "grow --N 4 --seed 3 --out " + out;
+  // stopped after collisions 1 and 2: the checkpoint of stage 3 of 4
+  ASSERT_EQ(run_dustagg(args + " --quiet --stop-after 0").rc, 3);
+  ASSERT_EQ(run_dustagg(args + " --quiet --stop-after 0 --resume").rc, 3);
+  ASSERT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), 3);
+  fs::create_directories(kept);
+  for (const char* f : {".partial", ".partial.json"}) fs::copy_file(out + f, kept + "/s.txt" + f);
+  CommandResult r = run_dustagg(args + " --quiet --resume");
+  ASSERT_EQ(r.rc, 0) << r.out;
+  ASSERT_FALSE(fs::exists(out + ".partial"));
+  const std::string bytes = read_bytes(out) + read_bytes(out + ".json");
+  const auto written = fs::last_write_time(out);
+  for (const char* f : {"", ".json"}) fs::copy_file(out + f, kept + "/done.txt" + f);
+  // what the kill leaves
+  for (const char* f : {".partial", ".partial.json"}) fs::copy_file(kept + "/s.txt" + f, out + f);
+  r = run_dustagg(args + " --resume");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("is finished already (N = 4)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("its checkpoint " + out + ".partial"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("3/3 N=4"), std::string::npos) << "it grew the last collision again: " << r.out;
+  EXPECT_EQ(read_bytes(out) + read_bytes(out + ".json"), bytes);
+  EXPECT_EQ(fs::last_write_time(out), written);
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+  EXPECT_FALSE(fs::exists(out + ".partial.json"));
+
+  // an output of T = 300 K beside the T = 1000 K checkpoint: that is not the growth it went on to
+  const std::string other = dir.file("o.txt");
+  ASSERT_EQ(run_dustagg("grow --N 4 --seed 3 --T 300 --quiet --out " + other).rc, 0);
+  fs::rename(other, out);
+  fs::rename(other + ".json", out + ".json");
+  for (const char* f : {".partial", ".partial.json"}) fs::copy_file(kept + "/s.txt" + f, out + f);
+  r = run_dustagg(args + " --resume");
+  EXPECT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("3/3 N=4"), std::string::npos) << "the last collision was not grown: " << r.out;
+  EXPECT_TRUE(read_bytes(out) + read_bytes(out + ".json") != bytes);  // the times differ
+  EXPECT_EQ(read_bytes(out), read_bytes(kept + "/done.txt"));
+  EXPECT_EQ(read_json(out + ".json")["collisions"], read_json(kept + "/done.txt.json")["collisions"]);
+  EXPECT_FALSE(fs::exists(out + ".partial"));
+}
+
 // The estimate decides: with a cap of 1 s (collisions at N = 2-4 settle
 // after ~1e-5 s, ~0.1 s of wall time) the next collision at the cap is ~4e10
 // steps, hours, so 1000 s stop the run after its first collision, while at
@@ -1021,6 +1069,36 @@ TEST(CliGrow, LibraryLeavesOnlyItsFiles) {
   const std::vector<std::string> expected{"aggregate_001.txt", "aggregate_001.txt.json", "aggregate_002.txt",
                                           "aggregate_002.txt.json", "library.json"};
   EXPECT_EQ(names, expected);
+}
+
+// A library run that dies after an aggregate's growth, while it measures
+// the stages or writes them (seconds at N = 300), leaves that growth's
+// output beside its checkpoint; the next run takes the growth as it is,
+// without growing its last collision again, and makes the same aggregate.
+// (The death here: the aggregate's sidecar cannot be written.)
+TEST(CliGrow, ALibraryRunThatDiesAfterAGrowthLeavesItForTheNextRun) {
+  TempDir dir("cli_lib_after_growth");
+  const std::string ref = dir.file("ref"), lib = dir.file("lib");
+  const std::string args = " --count 1 --size 4 --seed 5";
+  ASSERT_EQ(run_dustagg("library " + ref + args + " --quiet").rc, 0);
+  const std::string path = io::library_aggregate_path(lib, 0);
+  fs::create_directories(path + ".json/in_the_way");  // a directory where the sidecar goes
+  CommandResult r = run_dustagg("library " + lib + args + " --quiet");
+  ASSERT_EQ(r.rc, 1) << r.out;
+  ASSERT_TRUE(fs::exists(path + ".final")) << r.out;
+  ASSERT_EQ(read_json(path + ".final.partial.json")["projectiles_used"].get<int>(), 3);
+  ASSERT_FALSE(fs::exists(path));
+  fs::remove_all(path + ".json");
+  r = run_dustagg("library " + lib + args);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_NE(r.out.find("is finished already (N = 4)"), std::string::npos) << r.out;
+  EXPECT_EQ(r.out.find("3/3 N=4"), std::string::npos) << "it grew the last collision again: " << r.out;
+  const std::string a = io::library_aggregate_path(ref, 0);
+  EXPECT_EQ(read_bytes(path), read_bytes(a));
+  EXPECT_EQ(read_json(path + ".json")["collisions"], read_json(a + ".json")["collisions"]);
+  EXPECT_EQ(read_json(path + ".json")["stage_metrics"], read_json(a + ".json")["stage_metrics"]);
+  for (const auto& e : fs::directory_iterator(lib))
+    EXPECT_EQ(e.path().string().find(".final"), std::string::npos) << e.path() << " left behind";
 }
 
 TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
