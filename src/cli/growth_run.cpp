@@ -70,6 +70,13 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   const std::optional<FragmentLibrary> library = io::library_for(plan, g.library_dir, g.engine.density);
   if (library) plan.library = &*library;
   prepare_output_path(g.output);  // the last check of the configuration: it may make a directory
+  try {
+    res.lock = std::make_shared<const io::OutputLock>(g.output);
+  } catch (const io::OutputBusy& busy) {
+    throw ConfigError("output.path", "\"" + g.output + "\"",
+                      std::string("another process is growing it (") + busy.what() +
+                          "): wait for it to end, or choose another output.path");
+  }
 
   std::optional<GrowthState> resume;
   double wall_before = 0.0;  // of the runs that made the checkpoint: the sidecar has the totals
@@ -87,6 +94,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                      "%s %s is finished already (N = %zu): nothing to do (--resume); its checkpoint %s, which the "
                      "run that finished it had no time to remove, goes\n",
                      opt.label.c_str(), g.output.c_str(), done->state.aggregate.size(), cp->path.c_str());
+      done->lock = std::move(res.lock);
       return std::move(*done);
     }
   if (opt.resume && !cp)
@@ -94,6 +102,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
       if (!opt.quiet)
         std::fprintf(stderr, "%s %s is finished already (N = %zu): nothing to do (--resume)\n", opt.label.c_str(),
                      g.output.c_str(), done->state.aggregate.size());
+      done->lock = std::move(res.lock);
       return std::move(*done);
     }
   const bool extending = !cp && !opt.extend.empty();

@@ -20,6 +20,7 @@
 // replaces the pair in steps that each leave one whole, the new state first
 // written beside the old as PATH.partial.collision.next).
 #include <chrono>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "growth/grow.hpp"
+#include "io/output_lock.hpp"
 #include "io/read_growth_config.hpp"
 
 namespace dustagg::cli {
@@ -79,6 +81,9 @@ struct GrowthRunResult {
   LibraryAggregate stages;  // every stage, when asked for
   double wall_seconds = 0.0;
   bool finished_before = false;  // --resume found the growth finished: nothing was grown or written
+  // the lock on g.output (io/output_lock.hpp), held until the result goes:
+  // the caller keeps it until its remove_checkpoint
+  std::shared_ptr<const io::OutputLock> lock;
 };
 
 // Thrown when a run stops at --stop-after, --stop-before, --stop-at or a
@@ -90,7 +95,9 @@ struct GrowthStopped : std::runtime_error {
 
 // Grows plan into g.output (checkpointing on the way) and writes it with
 // metadata. The checkpoint stays until the caller, its own outputs written
-// too, calls remove_checkpoint: a crash before then resumes from it. Without
+// too, calls remove_checkpoint: a crash before then resumes from it. Another
+// process growing g.output (its lock held) is a ConfigError on output.path,
+// before anything is read or written. Without
 // opt.resume an existing checkpoint is an error (it is never overwritten);
 // with it, a finished growth of the same configuration at g.output is
 // returned as it is (finished_before), also beside the checkpoint of its last

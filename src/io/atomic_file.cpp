@@ -13,15 +13,10 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include "core/host_name.hpp"
+
 namespace dustagg::io {
 namespace {
-
-std::string host_name() {
-  char host[256] = "host";
-  if (::gethostname(host, sizeof host) != 0) std::snprintf(host, sizeof host, "host");
-  host[sizeof host - 1] = '\0';
-  return host;
-}
 
 // The start of the temporary file names of path written on host:
 // "NAME.tmp.HOST." (the PID follows), NAME being path's file name.

@@ -196,6 +196,40 @@ void expect_stopped_and_resumed_to(int status, const std::string& out, const std
   EXPECT_EQ(read_bytes(out), read_bytes(ref)) << "stopped by " << why << " and resumed differs from the unbroken run";
 }
 
+// Two runs of one output: while one grows it (its lock held), another (with
+// --resume, as a batch task submitted twice) is refused with status 2 before
+// it reads or writes anything, naming the one that grows it; once that one
+// has stopped, the same command goes on from its checkpoint.
+TEST(CliStopInside, ASecondRunOfTheSameOutputIsRefusedWhileTheFirstGrowsIt) {
+  TempDir dir("cli_two_runs");
+  const std::string ref = grow_reference(dir), out = dir.file("k.txt");
+  const pid_t pid = testing::spawn_dustagg({"grow", "--N", "9", "--seed", "12", "--out", out}, dir.file("log.txt"));
+  int status = 0;
+  ASSERT_TRUE(wait_for_three_projectiles(pid, out, status, [] {}))
+      << "the run finished before its checkpoint held 3 projectiles";
+  ASSERT_TRUE(testing::freeze(pid)) << "the run finished before the second one";
+  const std::string kept = read_bytes(out + ".partial") + read_bytes(out + ".partial.json");
+  CommandResult r = run_dustagg("grow --N 9 --seed 12 --resume --out " + out);
+  const std::string after = read_bytes(out + ".partial") + read_bytes(out + ".partial.json");
+  kill(pid, SIGCONT);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("'output.path': \"" + out + "\" (another process is growing it (" + out +
+                       ".lock is held by host "),
+            std::string::npos)
+      << r.out;
+  EXPECT_NE(r.out.find(", pid " + std::to_string(pid) + "): wait for it to end"), std::string::npos) << r.out;
+  EXPECT_EQ(after, kept) << "the refused run changed the checkpoint";
+  kill(pid, SIGTERM);
+  ASSERT_EQ(waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  EXPECT_FALSE(fs::exists(out + ".lock")) << "a stopped run left its lock file";
+  r = run_dustagg("grow --N 9 --seed 12 --quiet --resume --out " + out);
+  ASSERT_EQ(r.rc, 0) << r.out;
+  EXPECT_EQ(read_bytes(out), read_bytes(ref));
+  EXPECT_FALSE(fs::exists(out + ".lock"));
+}
+
 // SIGTERM (a batch system's time limit, `kill`) and SIGHUP (the terminal or
 // ssh session of the run gone) stop the run at its next settle check with
 // exit status 3, keeping the checkpoint and the collision in progress;
