@@ -21,6 +21,7 @@
 #include "growth/fragment_library.hpp"
 #include "growth/grow.hpp"
 #include "state/sphere_store.hpp"
+#include "support/file_bytes.hpp"
 
 namespace dustagg::growth_test {
 
@@ -52,12 +53,7 @@ inline nlohmann::json read_json(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-inline std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using testing::read_bytes;
 
 template <class T>
 bool bits_equal(const std::vector<T>& a, const std::vector<T>& b) {

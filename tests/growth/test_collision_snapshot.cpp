@@ -120,7 +120,7 @@ EngineConfig config(SlidingLaw law) {
   return c;
 }
 
-class CollisionSnapshotLaw : public testing::TestWithParam<SlidingLaw> {};
+class CollisionSnapshotLaw : public ::testing::TestWithParam<SlidingLaw> {};
 
 // Stopped at every check it allows (every second one: each call goes on by one check first).
 TEST_P(CollisionSnapshotLaw, StoppedAtEveryCheckItIsTheUnbrokenCollision) {
@@ -130,7 +130,7 @@ TEST_P(CollisionSnapshotLaw, StoppedAtEveryCheckItIsTheUnbrokenCollision) {
                           [](std::uint64_t) { return true; }, 50);
 }
 
-INSTANTIATE_TEST_SUITE_P(Laws, CollisionSnapshotLaw, testing::Values(SlidingLaw::kinetic, SlidingLaw::spring),
+INSTANTIATE_TEST_SUITE_P(Laws, CollisionSnapshotLaw, ::testing::Values(SlidingLaw::kinetic, SlidingLaw::spring),
                          [](const auto& info) { return info.param == SlidingLaw::kinetic ? "kinetic" : "spring"; });
 
 // Without cohesion two monomers bounce: every attempt fails, and the

@@ -16,18 +16,12 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "support/file_bytes.hpp"
 
 namespace dustagg {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 struct Dir {
   fs::path path = fs::temp_directory_path() / ("dustagg_atomic_" + std::to_string(::getpid()));
@@ -46,9 +40,9 @@ TEST(AtomicFile, WritesAndReplacesLeavingNoTemporaryFile) {
   Dir d;
   const std::string f = (d.path / "a.json").string();
   io::write_file_atomically(f, "first\n");
-  EXPECT_EQ(read_all(f), "first\n");
+  EXPECT_EQ(testing::read_bytes(f), "first\n");
   io::write_file_atomically(f, "second, longer\n");
-  EXPECT_EQ(read_all(f), "second, longer\n");
+  EXPECT_EQ(testing::read_bytes(f), "second, longer\n");
   EXPECT_EQ(d.entries(), 1u) << "a temporary file was left";
 }
 
@@ -58,8 +52,8 @@ TEST(AtomicFile, FilesThatBelongTogetherAreWrittenTogetherOrNotAtAll) {
   Dir d;
   const std::string a = (d.path / "state.txt").string(), b = (d.path / "state.txt.json").string();
   io::write_files_atomically({{a, "state 1\n"}, {b, "{\"stage\": 1}\n"}});
-  EXPECT_EQ(read_all(a), "state 1\n");
-  EXPECT_EQ(read_all(b), "{\"stage\": 1}\n");
+  EXPECT_EQ(testing::read_bytes(a), "state 1\n");
+  EXPECT_EQ(testing::read_bytes(b), "{\"stage\": 1}\n");
   EXPECT_EQ(d.entries(), 2u) << "a temporary file was left";
   // the second file's directory does not exist: nothing is renamed, the first is kept as it was
   const std::string bad = (d.path / "missing" / "x.json").string();
@@ -69,7 +63,7 @@ TEST(AtomicFile, FilesThatBelongTogetherAreWrittenTogetherOrNotAtAll) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(bad), std::string::npos) << e.what();
   }
-  EXPECT_EQ(read_all(a), "state 1\n") << "a file of a failed set was replaced";
+  EXPECT_EQ(testing::read_bytes(a), "state 1\n") << "a file of a failed set was replaced";
   EXPECT_EQ(d.entries(), 2u) << "a temporary file of a failed set was left";
 }
 
@@ -113,7 +107,7 @@ TEST(AtomicFile, ANextWriteRemovesTheTemporaryFileOfAKilledWriter) {
   }
   std::ofstream(recent) << "half";
   io::write_file_atomically(f, "whole\n");
-  EXPECT_EQ(read_all(f), "whole\n");
+  EXPECT_EQ(testing::read_bytes(f), "whole\n");
   EXPECT_FALSE(fs::exists(dead)) << "the killed writer's temporary file was left";
   for (const auto& p : {living, other_host, other_path, not_a_pid, recent})
     EXPECT_TRUE(fs::exists(p)) << p << " was removed";
@@ -154,7 +148,7 @@ TEST(AtomicFile, ConcurrentWritersOfOnePathNeitherFailNorMix) {
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
     EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a writer failed";
   }
-  const std::string got = read_all(f);
+  const std::string got = testing::read_bytes(f);
   bool whole = false;
   for (const auto& c : content) whole = whole || got == c;
   EXPECT_TRUE(whole) << "the file is not one writer's content (" << got.size() << " bytes)";

@@ -17,18 +17,14 @@
 
 #include "core/host_name.hpp"
 #include "io/output_lock.hpp"
+#include "support/file_bytes.hpp"
 
 namespace dustagg {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string read_all(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("dustagg_lock_" + name + "_" + std::to_string(::getpid()));
@@ -46,7 +42,7 @@ TEST(OutputLock, AHeldLockNamesItsHolderRefusesASecondAndGoesWithIt) {
     const io::OutputLock lock(out);
     EXPECT_TRUE(lock.held());
     EXPECT_EQ(lock.path(), out + ".lock");
-    EXPECT_EQ(read_all(out + ".lock"), me() + "\n");
+    EXPECT_EQ(testing::read_bytes(out + ".lock"), me() + "\n");
     try {
       const io::OutputLock second(out);  // a lock is of an open file, so one process can be refused too
       FAIL() << "a second lock on a held one was taken";
@@ -71,7 +67,7 @@ TEST(OutputLock, ALockFileLeftUnlockedIsTakenOver) {
   {
     const io::OutputLock lock(out);
     EXPECT_TRUE(lock.held());
-    EXPECT_EQ(read_all(out + ".lock"), me() + "\n");
+    EXPECT_EQ(testing::read_bytes(out + ".lock"), me() + "\n");
   }
   EXPECT_FALSE(fs::exists(out + ".lock"));
   fs::remove_all(d);
@@ -127,7 +123,7 @@ TEST(OutputLock, AnotherProcessesLockRefusesThisOneUntilItIsKilled) {
   {
     const io::OutputLock lock(out);
     EXPECT_TRUE(lock.held());
-    EXPECT_EQ(read_all(out + ".lock"), me() + "\n");
+    EXPECT_EQ(testing::read_bytes(out + ".lock"), me() + "\n");
   }
   fs::remove_all(d);
 }

@@ -10,16 +10,14 @@
 #include <sstream>
 #include <string>
 
+#include "support/file_bytes.hpp"
 #include "support/run_command.hpp"
 
 namespace dustagg {
 namespace {
 
 std::string readme_section(const std::string& command) {
-  std::ifstream in(std::string(DUSTAGG_SOURCE_DIR) + "/README.md");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = testing::read_bytes(std::string(DUSTAGG_SOURCE_DIR) + "/README.md");
   const std::string head = "### `dustagg " + command + "`";
   const auto begin = text.find(head);
   if (begin == std::string::npos) return {};

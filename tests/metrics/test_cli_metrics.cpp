@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "metrics/aggregate_metrics.hpp"
+#include "support/file_bytes.hpp"
 #include "test_shapes.hpp"
 
 namespace {
@@ -23,13 +24,6 @@ struct Result {
   std::string out, err;
 };
 
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
 Result run(const std::string& args) {
   const auto dir = std::filesystem::temp_directory_path();
   const auto tag = std::to_string(std::hash<std::string>{}(args));
@@ -37,7 +31,7 @@ Result run(const std::string& args) {
   const std::string cmd = std::string("'") + DUSTAGG_BINARY + "' metrics " + args + " >'" + out.string() + "' 2>'" +
                           err.string() + "'";
   const int status = std::system(cmd.c_str());
-  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
+  Result r{WIFEXITED(status) ? WEXITSTATUS(status) : -1, dustagg::testing::read_bytes(out), dustagg::testing::read_bytes(err)};
   std::filesystem::remove(out);
   std::filesystem::remove(err);
   return r;
