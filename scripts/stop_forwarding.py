@@ -11,7 +11,10 @@ ignored when the script started (`nohup`): then it stays ignored, as it does in 
 
 A script killed outright (SIGKILL, the OOM killer), which has no chance to forward anything, still stops its runs: on
 Linux each run is started with SIGTERM as its parent-death signal (prctl PR_SET_PDEATHSIG), so that it stops as at a
-SIGTERM, inside its collision, when the thread of the script that waits for it ends. (Elsewhere such runs go on.)
+SIGTERM, inside its collision, when the thread of the script that waits for it ends. The kernel then hands the run to
+the script's next living thread and sends the signal again as each one ends, all from the script's pid within
+microseconds; dustagg takes those as one request (the same signal from the same process within 0.5 s), not as the
+second signal that would end it. (Elsewhere such runs go on.)
 
 Used by scripts/ensemble_compare.py and scripts/growth_benchmark.py.
 """

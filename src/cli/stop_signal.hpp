@@ -3,8 +3,13 @@
 // flag, read by the growth at its next settle check or stage
 // (cli/growth_run.hpp) to stop there with its checkpoint and collision in
 // progress kept (exit status 3):
-// - SIGTERM and SIGINT (a batch system's time limit, `kill`, Ctrl-C). The
-//   first one resets its handler, so a second one ends the process at once.
+// - SIGTERM and SIGINT (a batch system's time limit, `kill`, Ctrl-C). A
+//   second one ends the process at once, unless it is the same signal from
+//   the same process within 0.5 s of the first: a launcher killed outright
+//   sends its parent-death signal (prctl PR_SET_PDEATHSIG) once for each of
+//   its threads, as the run is handed from one dying thread to the next, and
+//   those are one request. (A sender the kernel does not name, as for a
+//   terminal's Ctrl-C or raise(), is never taken for the same one.)
 // - SIGHUP (the terminal or ssh session of the run has gone), likewise; but
 //   if it was ignored when the StopSignals was made (`nohup`), it stays so.
 // - SIGPIPE (the reader of the run's stderr has gone: `| tee log` ended, or

@@ -2,13 +2,19 @@
 // the flag a growth reads at its next check; StopSignals nest (the library's
 // holds between its growths, each growth has its own); one blocked at the
 // start is unblocked, so that one pending already is received; the previous
-// handlers and mask come back. raise() delivers an unblocked signal before
+// handlers and mask come back. A second coming of one ends the process, unless
+// it is the same signal from the same process at once (a dying launcher's
+// parent-death signal, once per thread); those run in a child process.
+// raise() delivers an unblocked signal before
 // it returns, so each step here is deterministic; a handler wrongly left to
 // the default action would end this test program (a failure too).
 #include <gtest/gtest.h>
 
 #include <pthread.h>
 #include <signal.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
 
 #include "cli/stop_signal.hpp"
 
@@ -77,6 +83,72 @@ TEST(StopSignals, OneBlockedAndPendingAtTheStartIsReceivedAndTheMaskComesBack) {
   pthread_sigmask(SIG_SETMASK, nullptr, &after);
   EXPECT_TRUE(sigismember(&after, SIGTERM)) << "the old mask did not come back";
   pthread_sigmask(SIG_SETMASK, &old, nullptr);
+}
+
+// Runs steps in a child process under a StopSignals; how the child ended:
+// 3 if it lived on with SIGTERM or SIGINT received, 128 + the signal that
+// ended it, or another exit status.
+template <class Steps>
+int in_child(Steps steps) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const StopSignals s;
+    steps();
+    _exit(StopSignals::received() == SIGTERM || StopSignals::received() == SIGINT ? 3 : 4);
+  }
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : WEXITSTATUS(status);
+}
+
+void sleep_seconds(double s) {
+  struct timespec t {};
+  t.tv_sec = static_cast<time_t>(s);
+  t.tv_nsec = static_cast<long>((s - static_cast<double>(t.tv_sec)) * 1e9);
+  while (nanosleep(&t, &t) != 0) {
+  }
+}
+
+// A launcher killed outright (SIGKILL) sends its run the parent-death
+// signal once for each of its threads, in microseconds, all from its pid:
+// the run takes them as the one request they are, and stops as at one.
+TEST(StopSignals, TheSameSignalFromTheSameProcessAtOnceIsOneRequest) {
+  EXPECT_EQ(in_child([] {
+              for (int i = 0; i < 3; ++i) kill(getpid(), SIGTERM);  // delivered before kill returns
+            }),
+            3);
+}
+
+// A second one from another process (`kill` again, a batch system's second
+// SIGTERM) ends the process at once, as the default action would.
+TEST(StopSignals, ASecondOneFromAnotherProcessEndsTheProcess) {
+  EXPECT_EQ(in_child([] {
+              kill(getpid(), SIGTERM);
+              const pid_t other = fork();
+              if (other == 0) {
+                kill(getppid(), SIGTERM);
+                _exit(0);
+              }
+              waitpid(other, nullptr, 0);
+              sleep_seconds(5.0);  // the signal ends it before
+            }),
+            128 + SIGTERM);
+}
+
+// The same process again after the repeat window (0.5 s) is a second one;
+// and one whose sender is not known (raise(), a terminal's Ctrl-C) always is.
+TEST(StopSignals, TheSameProcessAgainLaterOrAnUnknownSenderEndsTheProcess) {
+  EXPECT_EQ(in_child([] {
+              kill(getpid(), SIGTERM);
+              sleep_seconds(0.6);
+              kill(getpid(), SIGTERM);
+            }),
+            128 + SIGTERM);
+  EXPECT_EQ(in_child([] {
+              raise(SIGINT);
+              raise(SIGINT);
+            }),
+            128 + SIGINT);
 }
 
 }  // namespace
