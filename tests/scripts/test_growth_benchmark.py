@@ -82,7 +82,10 @@ class GrowthBenchmark(unittest.TestCase):
         t = subprocess.run([sys.executable, os.path.join(scripts_support.SCRIPTS, "growth_pieces.py"), path],
                            capture_output=True, text=True)
         self.assertEqual(t.returncode, 0, t.stderr)
-        self.assertIn(f"Finished at N = 4: {meta['cpu_time_s']:.0f} s of CPU", t.stdout)
+        # the total CPU time, to the pieces file's 0.1 s and rounded to 1 s (so not always meta's own rounding)
+        finished = re.search(r"Finished at N = 4: (\d+) s of CPU", t.stdout)
+        self.assertIsNotNone(finished, t.stdout)
+        self.assertLessEqual(abs(int(finished.group(1)) - meta["cpu_time_s"]), 0.6, t.stdout)
 
     def test_a_larger_size_extends_a_finished_smaller_one(self):
         self.assertEqual(bench(self.out, "--sizes", "3").returncode, 0)
