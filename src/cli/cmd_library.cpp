@@ -129,7 +129,15 @@ void run(const LibraryArgs& a) {
     opt.stop_before = stop_before;
     opt.stop_at = stop_at;
     opt.config = to_json(cfg.resolved());
-    const GrowthRunResult r = run_growth(gk, opt, true);
+    const GrowthRunResult r = [&] {
+      try {
+        return run_growth(gk, opt, true);
+      } catch (const OutputInUse& busy) {
+        throw ConfigError("dir", "\"" + a.dir + "\"",
+                          "another process is growing its aggregate " + std::to_string(k + 1) + " (" + busy.lock() +
+                              "): one library run on a directory at a time, or one aggregate each with --only K");
+      }
+    }();
     // the stage file is the library aggregate; its sidecar holds the final
     // state's records and the structure metrics of every stage. The sidecar
     // goes first: a stage file (what marks aggregate k as done) never lacks it.

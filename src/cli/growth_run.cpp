@@ -73,9 +73,7 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
   try {
     res.lock = std::make_shared<const io::OutputLock>(g.output);
   } catch (const io::OutputBusy& busy) {
-    throw ConfigError("output.path", "\"" + g.output + "\"",
-                      std::string("another process is growing it (") + busy.what() +
-                          "): wait for it to end, or choose another output.path");
+    throw OutputInUse(g.output, busy.what());
   }
 
   std::optional<GrowthState> resume;

@@ -27,6 +27,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/error.hpp"
 #include "growth/grow.hpp"
 #include "io/output_lock.hpp"
 #include "io/read_growth_config.hpp"
@@ -93,11 +94,24 @@ struct GrowthStopped : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Another process is growing the output (its lock is held): a ConfigError on
+// output.path; lock() says which file and holder.
+struct OutputInUse : ConfigError {
+  OutputInUse(const std::string& output, const std::string& lock)
+      : ConfigError("output.path", "\"" + output + "\"",
+                    "another process is growing it (" + lock + "): wait for it to end, or choose another output.path"),
+        lock_(lock) {}
+  const std::string& lock() const { return lock_; }
+
+ private:
+  std::string lock_;
+};
+
 // Grows plan into g.output (checkpointing on the way) and writes it with
 // metadata. The checkpoint stays until the caller, its own outputs written
 // too, calls remove_checkpoint: a crash before then resumes from it. Another
-// process growing g.output (its lock held) is a ConfigError on output.path,
-// before anything is read or written. Without
+// process growing g.output (its lock held) is an OutputInUse, before anything
+// is read or written. Without
 // opt.resume an existing checkpoint is an error (it is never overwritten);
 // with it, a finished growth of the same configuration at g.output is
 // returned as it is (finished_before), also beside the checkpoint of its last

@@ -21,6 +21,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/host_name.hpp"
 #include "growth/connectivity.hpp"
 #include "growth/grow.hpp"
 #include "growth_test_support.hpp"
@@ -29,6 +30,7 @@
 #include "io/config.hpp"
 #include "io/growth_records.hpp"
 #include "io/library_file.hpp"
+#include "io/output_lock.hpp"
 #include "io/read_growth_config.hpp"
 #include "support/run_command.hpp"
 
@@ -1099,6 +1101,31 @@ TEST(CliGrow, ALibraryRunThatDiesAfterAGrowthLeavesItForTheNextRun) {
   EXPECT_EQ(read_json(path + ".json")["stage_metrics"], read_json(a + ".json")["stage_metrics"]);
   for (const auto& e : fs::directory_iterator(lib))
     EXPECT_EQ(e.path().string().find(".final"), std::string::npos) << e.path() << " left behind";
+}
+
+// A library run on a directory where another process grows an aggregate
+// (here this test holds that aggregate's lock) is refused with status 2,
+// naming the directory, the aggregate and the holder, and leaves it alone.
+TEST(CliGrow, ALibraryAggregateThatAnotherProcessGrowsIsLeftToIt) {
+  TempDir dir("cli_lib_in_use");
+  const std::string lib = dir.file("lib");
+  const std::string growth = io::library_aggregate_path(lib, 0) + ".final";
+  fs::create_directories(lib);
+  CommandResult r;
+  {
+    const io::OutputLock other(growth);
+    r = run_dustagg("library " + lib + " --count 1 --size 3 --seed 2 --quiet");
+    EXPECT_EQ(read_bytes(growth + ".lock"), "host " + host_name() + ", pid " + std::to_string(getpid()) + "\n");
+  }
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("'dir': \"" + lib + "\" (another process is growing its aggregate 1 (" + growth +
+                       ".lock is held by host " + host_name() + ", pid " + std::to_string(getpid()) +
+                       "): one library run on a directory at a time, or one aggregate each with --only K)"),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(growth + ".partial"));
+  r = run_dustagg("library " + lib + " --count 1 --size 3 --seed 2 --quiet");
+  EXPECT_EQ(r.rc, 0) << r.out;
 }
 
 TEST(CliGrow, LibraryRerunWithAnotherConfigurationIsNotSilentlyMixed) {
