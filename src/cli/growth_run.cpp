@@ -74,6 +74,8 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
     res.lock = std::make_shared<const io::OutputLock>(g.output);
   } catch (const io::OutputBusy& busy) {
     throw OutputInUse(g.output, busy.what());
+  } catch (const std::runtime_error& e) {  // its directory cannot be written in: nor could the growth be
+    throw ConfigError("output.path", "\"" + g.output + "\"", e.what());
   }
 
   std::optional<GrowthState> resume;

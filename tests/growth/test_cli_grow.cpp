@@ -269,6 +269,15 @@ TEST(CliGrow, AnOutputPathThatCannotBeWrittenIsRefusedBeforeTheGrowth) {
   ASSERT_EQ(r.rc, 0) << r.out;
   EXPECT_TRUE(fs::exists(nested));
   EXPECT_TRUE(fs::exists(nested + ".json"));
+  // a lock file that cannot be made (a directory in its place; the same for one not to be written in)
+  const std::string blocked = dir.file("blocked.txt");
+  fs::create_directories(blocked + ".lock");
+  r = run_dustagg("grow --N 2 --seed 1 --quiet --out " + blocked);
+  EXPECT_EQ(r.rc, 2) << r.out;
+  EXPECT_NE(r.out.find("'output.path': \"" + blocked + "\" (cannot make the lock file " + blocked + ".lock: "),
+            std::string::npos)
+      << r.out;
+  EXPECT_FALSE(fs::exists(blocked + ".partial"));
   // the same for a library's directory
   r = run_dustagg("library " + file + " --size 3 --count 1 --quiet");
   EXPECT_EQ(r.rc, 2) << r.out;
