@@ -87,24 +87,21 @@ GrowthRunResult run_growth(const io::GrowthConfig& g, const GrowthRunOptions& op
                                          " of an unfinished run: continue it with --resume, or remove " + partial +
                                          " and its .json to start again");
   if (opt.resume) cp = load_checkpoint(partial, opt, g.engine.density);
-  if (cp)
-    if (auto done = finished_after(*cp, stages_partial, g, opt, keep_stages)) {
-      if (!opt.quiet)
-        std::fprintf(stderr,
-                     "%s %s is finished already (N = %zu): nothing to do (--resume); its checkpoint %s, which the "
-                     "run that finished it had no time to remove, goes\n",
-                     opt.label.c_str(), g.output.c_str(), done->state.aggregate.size(), cp->path.c_str());
-      done->lock = std::move(res.lock);
-      return std::move(*done);
-    }
-  if (opt.resume && !cp)
-    if (auto done = load_finished(g, opt, keep_stages)) {
-      if (!opt.quiet)
-        std::fprintf(stderr, "%s %s is finished already (N = %zu): nothing to do (--resume)\n", opt.label.c_str(),
-                     g.output.c_str(), done->state.aggregate.size());
-      done->lock = std::move(res.lock);
-      return std::move(*done);
-    }
+  // --resume on a finished growth: nothing to do (beside its checkpoint, the
+  // one its run had no time to remove, which the caller removes)
+  std::optional<GrowthRunResult> done;
+  if (cp) done = finished_after(*cp, stages_partial, g, opt, keep_stages);
+  else if (opt.resume) done = load_finished(g, opt, keep_stages);
+  if (done) {
+    const std::string left_over =
+        cp ? std::string("; its checkpoint ") + cp->path + ", which the run that finished it had no time to remove, goes"
+           : std::string();
+    if (!opt.quiet)
+      std::fprintf(stderr, "%s %s is finished already (N = %zu): nothing to do (--resume)%s\n", opt.label.c_str(),
+                   g.output.c_str(), done->state.aggregate.size(), left_over.c_str());
+    done->lock = std::move(res.lock);
+    return std::move(*done);
+  }
   const bool extending = !cp && !opt.extend.empty();
   if (extending) cp = load_extension(opt.extend, opt, plan, g.engine.density);
   std::optional<InProgress> going_on;  // the collision in progress of the run that made the checkpoint

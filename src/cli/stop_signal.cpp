@@ -39,18 +39,15 @@ constexpr long repeat_window_ns = 500'000'000;
 
 extern "C" void on_stop_signal(int sig, siginfo_t* info, void*) {
   if (sig == SIGPIPE) pipe_broken = 1;
-  FirstComing* first = first_of(sig);
-  if (first == nullptr || !first->came) {  // SIGPIPE, or the first coming of this one
-    if (received_signal == 0) received_signal = sig;
-    if (first == nullptr) return;
-    first->came = true;
-    first->sender = info != nullptr && info->si_code == SI_USER ? info->si_pid : 0;
-    clock_gettime(CLOCK_MONOTONIC, &first->at);
-    return;
-  }
   const pid_t sender = info != nullptr && info->si_code == SI_USER ? info->si_pid : 0;
   struct timespec now {};
   clock_gettime(CLOCK_MONOTONIC, &now);
+  FirstComing* first = first_of(sig);
+  if (first == nullptr || !first->came) {  // SIGPIPE, or the first coming of this one
+    if (received_signal == 0) received_signal = sig;
+    if (first != nullptr) *first = FirstComing{true, sender, now};
+    return;
+  }
   const long long since = (static_cast<long long>(now.tv_sec) - first->at.tv_sec) * 1'000'000'000LL +
                           (now.tv_nsec - first->at.tv_nsec);
   if (sender != 0 && sender == first->sender && since < repeat_window_ns) return;

@@ -529,7 +529,10 @@ TEST(CliGrow, ResumingBesideTheCheckpointAFinishedRunLeftGrowsNothingAgain) {
   ASSERT_EQ(run_dustagg(args + " --quiet --stop-after 0 --resume").rc, 3);
   ASSERT_EQ(read_json(out + ".partial.json")["projectiles_used"].get<int>(), 3);
   fs::create_directories(kept);
-  for (const char* f : {".partial", ".partial.json"}) fs::copy_file(out + f, kept + "/s.txt" + f);
+  const auto copy_checkpoint = [](const std::string& from, const std::string& to) {
+    for (const char* f : {".partial", ".partial.json"}) fs::copy_file(from + f, to + f);
+  };
+  copy_checkpoint(out, kept + "/s.txt");
   CommandResult r = run_dustagg(args + " --quiet --resume");
   ASSERT_EQ(r.rc, 0) << r.out;
   ASSERT_FALSE(fs::exists(out + ".partial"));
@@ -537,7 +540,7 @@ TEST(CliGrow, ResumingBesideTheCheckpointAFinishedRunLeftGrowsNothingAgain) {
   const auto written = fs::last_write_time(out);
   for (const char* f : {"", ".json"}) fs::copy_file(out + f, kept + "/done.txt" + f);
   // what the kill leaves
-  for (const char* f : {".partial", ".partial.json"}) fs::copy_file(kept + "/s.txt" + f, out + f);
+  copy_checkpoint(kept + "/s.txt", out);
   r = run_dustagg(args + " --resume");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("is finished already (N = 4)"), std::string::npos) << r.out;
@@ -553,7 +556,7 @@ TEST(CliGrow, ResumingBesideTheCheckpointAFinishedRunLeftGrowsNothingAgain) {
   ASSERT_EQ(run_dustagg("grow --N 4 --seed 3 --T 300 --quiet --out " + other).rc, 0);
   fs::rename(other, out);
   fs::rename(other + ".json", out + ".json");
-  for (const char* f : {".partial", ".partial.json"}) fs::copy_file(kept + "/s.txt" + f, out + f);
+  copy_checkpoint(kept + "/s.txt", out);
   r = run_dustagg(args + " --resume");
   EXPECT_EQ(r.rc, 0) << r.out;
   EXPECT_NE(r.out.find("3/3 N=4"), std::string::npos) << "the last collision was not grown: " << r.out;
@@ -1120,16 +1123,16 @@ TEST(CliGrow, ALibraryAggregateThatAnotherProcessGrowsIsLeftToIt) {
   const std::string lib = dir.file("lib");
   const std::string growth = io::library_aggregate_path(lib, 0) + ".final";
   fs::create_directories(lib);
+  const std::string holder = "host " + host_name() + ", pid " + std::to_string(getpid());
   CommandResult r;
   {
     const io::OutputLock other(growth);
     r = run_dustagg("library " + lib + " --count 1 --size 3 --seed 2 --quiet");
-    EXPECT_EQ(read_bytes(growth + ".lock"), "host " + host_name() + ", pid " + std::to_string(getpid()) + "\n");
+    EXPECT_EQ(read_bytes(growth + ".lock"), holder + "\n");
   }
   EXPECT_EQ(r.rc, 2) << r.out;
   EXPECT_NE(r.out.find("'dir': \"" + lib + "\" (another process is growing its aggregate 1 (" + growth +
-                       ".lock is held by host " + host_name() + ", pid " + std::to_string(getpid()) +
-                       "): one library run on a directory at a time, or one aggregate each with --only K)"),
+                       ".lock is held by " + holder + "): one library run on a directory at a time, or one aggregate each with --only K)"),
             std::string::npos)
       << r.out;
   EXPECT_FALSE(fs::exists(growth + ".partial"));
